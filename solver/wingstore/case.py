@@ -1,0 +1,439 @@
+"""One validated description of a wing/store configuration (a *case*).
+
+A case is a YAML file or the equivalent nested ``dict``.  Every value is
+checked for type, finiteness and physical range; unknown keys are
+rejected with a did-you-mean.  Problems raise :class:`CaseError`, whose
+message is one line naming the key path, the value and the allowed range.
+The keys and their meaning are listed in ``docs/case.md``.
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import math
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+__all__ = ["Aero", "Case", "CaseError", "Flow", "Solver", "Static", "Store", "Wing", "load_case"]
+
+
+class CaseError(ValueError):
+    """A case (or a value given for one of its keys) is invalid.
+
+    The message is a single line: ``<key path> = <value>: <what is allowed>``.
+    """
+
+
+# --------------------------------------------------------------------- spec
+@dataclass(frozen=True)
+class _Num:
+    """A real number in a range; ``lo_open``/``hi_open`` make the ends exclusive."""
+
+    lo: float
+    hi: float
+    lo_open: bool = False
+    hi_open: bool = False
+    integer: bool = False
+    default: Any = None  # None: the key is required
+
+    def describe(self) -> str:
+        left = "(" if self.lo_open else "["
+        right = ")" if self.hi_open else "]"
+        kind = "an integer" if self.integer else "a number"
+        return f"{kind} in {left}{_fmt(self.lo)}, {_fmt(self.hi)}{right}"
+
+    def check(self, path: str, value: Any) -> float | int:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise CaseError(f"{path} = {value!r}: must be {self.describe()}")
+        if self.integer and not (isinstance(value, int) or float(value).is_integer()):
+            raise CaseError(f"{path} = {value!r}: must be {self.describe()}")
+        if not math.isfinite(value):
+            raise CaseError(f"{path} = {value!r}: must be finite, {self.describe()}")
+        below = value < self.lo or (self.lo_open and value == self.lo)
+        above = value > self.hi or (self.hi_open and value == self.hi)
+        if below or above:
+            raise CaseError(f"{path} = {_fmt(value)}: must be {self.describe()}")
+        return int(value) if self.integer else float(value)
+
+
+@dataclass(frozen=True)
+class _Bool:
+    default: Any = None
+
+    def describe(self) -> str:
+        return "true or false"
+
+    def check(self, path: str, value: Any) -> bool:
+        if not isinstance(value, bool):
+            raise CaseError(f"{path} = {value!r}: must be true or false")
+        return value
+
+
+@dataclass(frozen=True)
+class _Choice:
+    """One of a set of words, or (when ``number`` is given) a number in that range."""
+
+    words: tuple[str, ...]
+    number: _Num | None = None
+    default: Any = None
+
+    def describe(self) -> str:
+        words = " or ".join(f'"{w}"' for w in self.words)
+        return words + (f" or {self.number.describe()}" if self.number else "")
+
+    def check(self, path: str, value: Any) -> str | float:
+        if isinstance(value, str):
+            if value in self.words:
+                return value
+            hint = difflib.get_close_matches(value, self.words, n=1)
+            extra = f" (did you mean {hint[0]!r}?)" if hint else ""
+            raise CaseError(f"{path} = {value!r}: must be {self.describe()}{extra}")
+        if self.number is not None:
+            try:
+                return self.number.check(path, value)
+            except CaseError:
+                pass
+        raise CaseError(f"{path} = {value!r}: must be {self.describe()}")
+
+
+_BIG = 1e13  # upper bound for stiffness-like data: far beyond any aircraft wing
+
+_WING: dict[str, Any] = {
+    "semispan": _Num(0.0, 1e3, lo_open=True),
+    "chord": _Num(0.0, 1e2, lo_open=True),
+    "elastic_axis": _Num(0.0, 1.0),
+    "mass_axis": _Num(0.0, 1.0),
+    "mass": _Num(0.0, 1e6, lo_open=True),
+    "pitch_inertia": _Num(0.0, 1e7, lo_open=True),
+    "bending_stiffness": _Num(0.0, _BIG, lo_open=True),
+    "torsion_stiffness": _Num(0.0, _BIG, lo_open=True),
+    "shear_ratio": _Num(0.0, 1e4, default=0.0),
+    "warping": _Bool(default=False),
+    "sweep": _Num(-90.0, 90.0, lo_open=True, hi_open=True, default=0.0),
+    # Equivalent plate (docs/theory.md, section 3): thickness ratio t/c and Poisson's ratio.
+    "plate_thickness_ratio": _Num(0.0, 0.5, lo_open=True, default=0.1),
+    "poisson_ratio": _Num(0.0, 0.5, hi_open=True, default=0.3),
+}
+_STORE: dict[str, Any] = {
+    "mass_ratio": _Num(0.0, 1000.0),
+    "position": _Num(0.0, 1.0),
+    "offset": _Num(-5.0, 5.0, default=0.0),
+    "gyration": _Num(0.0, 5.0, default=0.0),
+}
+_TIP_STORE = {k: v for k, v in _STORE.items() if k != "position"}
+_FLOW: dict[str, Any] = {
+    "density": _Num(0.0, 100.0, lo_open=True, default=1.225),
+    "gravity": _Num(0.0, 100.0, default=9.80665),
+}
+_AERO: dict[str, Any] = {
+    "lift_slope": _Choice(("finite-span",), _Num(0.0, 10.0, lo_open=True), default="finite-span"),
+    "aerodynamic_centre": _Num(0.0, 1.0, default=0.25),
+    "theodorsen": _Choice(("exact", "rational"), default="exact"),
+    "strip_theory": _Choice(("bah", "circulatory", "full"), default="bah"),
+    "structural_damping": _Num(0.0, 1.0, default=0.0),
+}
+_STATIC: dict[str, Any] = {"rigid_angle": _Num(-30.0, 30.0, default=1.0)}
+_SOLVER: dict[str, Any] = {"terms": _Num(1, 30, integer=True, default=7)}
+
+_SECTIONS: dict[str, Any] = {
+    "wing": _WING,
+    "stores": [_STORE],
+    "tip_store": _TIP_STORE,
+    "flow": _FLOW,
+    "aero": _AERO,
+    "static": _STATIC,
+    "solver": _SOLVER,
+}
+_OPTIONAL_SECTIONS = {"stores", "tip_store", "flow", "aero", "static", "solver"}
+
+
+def _fmt(x: float) -> str:
+    return f"{x:g}"
+
+
+def _unknown(path: str, key: Any, allowed: Mapping[str, Any]) -> CaseError:
+    where = f"{path}.{key}" if path else str(key)
+    hint = difflib.get_close_matches(str(key), list(allowed), n=1)
+    extra = f" (did you mean {hint[0]!r}?)" if hint else ""
+    return CaseError(f"{where}: unknown key{extra}; allowed: {', '.join(allowed)}")
+
+
+def _check_mapping(path: str, raw: Any, spec: Mapping[str, Any]) -> dict[str, Any]:
+    if not isinstance(raw, Mapping):
+        raise CaseError(f"{path} = {raw!r}: must be a mapping with keys {', '.join(spec)}")
+    for key in raw:
+        if key not in spec:
+            raise _unknown(path, key, spec)
+    out = {}
+    for key, rule in spec.items():
+        sub = f"{path}.{key}"
+        if key in raw and raw[key] is not None:
+            out[key] = rule.check(sub, raw[key])
+        elif rule.default is None:
+            raise CaseError(f"{sub}: required key is missing; must be {rule.describe()}")
+        else:
+            out[key] = rule.default
+    return out
+
+
+# ------------------------------------------------------------ typed case
+@dataclass(frozen=True)
+class Wing:
+    """Beam data of the clean wing (SI units; angles in degrees)."""
+
+    semispan: float
+    chord: float
+    elastic_axis: float
+    mass_axis: float
+    mass: float
+    pitch_inertia: float
+    bending_stiffness: float
+    torsion_stiffness: float
+    shear_ratio: float = 0.0
+    warping: bool = False
+    sweep: float = 0.0
+    plate_thickness_ratio: float = 0.1
+    poisson_ratio: float = 0.3
+
+    @property
+    def mass_offset(self) -> float:
+        """Centre of mass aft of the elastic axis, m."""
+        return (self.mass_axis - self.elastic_axis) * self.chord
+
+    @property
+    def aspect_ratio(self) -> float:
+        """AR = 2 l / c, as in the paper's Eq. (18)."""
+        return 2.0 * self.semispan / self.chord
+
+
+@dataclass(frozen=True)
+class Store:
+    """A rigid store attached at the elastic axis (``position`` = 1 for the tip store)."""
+
+    mass_ratio: float  # mu = store mass / (wing mass per length * semispan)
+    position: float  # eta = x2 / l
+    offset: float = 0.0  # xi = E / c, centre of gravity aft of the elastic axis
+    gyration: float = 0.0  # K / c about the store's own centre of gravity
+
+
+@dataclass(frozen=True)
+class Flow:
+    density: float = 1.225
+    gravity: float = 9.80665
+
+
+@dataclass(frozen=True)
+class Aero:
+    lift_slope: str | float = "finite-span"
+    aerodynamic_centre: float = 0.25
+    theodorsen: str = "exact"
+    strip_theory: str = "bah"
+    structural_damping: float = 0.0
+
+
+@dataclass(frozen=True)
+class Static:
+    rigid_angle: float = 1.0  # theta_0, deg
+
+
+@dataclass(frozen=True)
+class Solver:
+    terms: int = 7
+
+
+@dataclass(frozen=True)
+class Case:
+    """A validated wing/store configuration.  Build it with :func:`load_case`."""
+
+    wing: Wing
+    stores: tuple[Store, ...] = ()
+    tip_store: Store | None = None
+    flow: Flow = field(default_factory=Flow)
+    aero: Aero = field(default_factory=Aero)
+    static: Static = field(default_factory=Static)
+    solver: Solver = field(default_factory=Solver)
+
+    @property
+    def all_stores(self) -> tuple[Store, ...]:
+        """Wing stores followed by the tip store (if any), the tip store at eta = 1."""
+        return self.stores + ((self.tip_store,) if self.tip_store else ())
+
+    def to_dict(self) -> dict[str, Any]:
+        """The case as a plain nested dict (the YAML form, defaults filled in)."""
+        out = asdict(self)
+        out["stores"] = [asdict(s) for s in self.stores]
+        if self.tip_store is None:
+            out.pop("tip_store")
+        else:
+            out["tip_store"].pop("position")
+        return out
+
+    def replace(self, path: str, value: Any) -> Case:
+        """A new validated case with the key at ``path`` (e.g. ``stores[0].position``) set.
+
+        Examples
+        --------
+        >>> from wingstore import load_case, goland_case
+        >>> goland_case().replace("wing.sweep", 20).wing.sweep
+        20.0
+        """
+        return load_case(set_path(self.to_dict(), path, value))
+
+
+def set_path(raw: Mapping[str, Any], path: str, value: Any) -> dict[str, Any]:
+    """Copy of a case dict with ``path`` (``wing.sweep``, ``stores[1].offset``) set to ``value``.
+
+    Raises :class:`CaseError` when the path does not name a key of the case.
+    """
+    out = copy.deepcopy(dict(raw))
+    node: Any = out
+    spec: Any = _SECTIONS
+    parts = _split_path(path)
+    for i, part in enumerate(parts):
+        last = i == len(parts) - 1
+        where = _join_path(parts[: i + 1])
+        if isinstance(part, int):
+            if not isinstance(node, list) or not -len(node) <= part < len(node):
+                size = len(node) if isinstance(node, list) else 0
+                raise CaseError(f"{where}: no such store; the case has {size} store(s)")
+            spec = spec[0]
+        else:
+            if not isinstance(spec, Mapping) or part not in spec:
+                allowed = spec if isinstance(spec, Mapping) else {}
+                raise _unknown(_join_path(parts[:i]), part, allowed)
+            spec = spec[part]
+            if not last and part not in node:
+                node[part] = [] if isinstance(spec, list) else {}
+        if last:
+            if isinstance(spec, Mapping | list):
+                raise CaseError(f"{where}: names a section, not a value")
+            node[part] = value
+        else:
+            node = node[part]
+    return out
+
+
+def _split_path(path: str) -> list[str | int]:
+    parts: list[str | int] = []
+    for token in str(path).split("."):
+        name, _, rest = token.partition("[")
+        if name:
+            parts.append(name)
+        while rest:
+            index, _, rest = rest.partition("]")
+            try:
+                parts.append(int(index))
+            except ValueError:
+                raise CaseError(f"{path}: malformed key path (index {index!r})") from None
+            rest = rest.lstrip("[")
+    if not parts:
+        raise CaseError(f"{path!r}: empty key path")
+    return parts
+
+
+def _join_path(parts: list[str | int]) -> str:
+    out = ""
+    for p in parts:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else p)
+    return out
+
+
+def _validate(raw: Any) -> Case:
+    if not isinstance(raw, Mapping):
+        raise CaseError(f"case = {type(raw).__name__}: must be a mapping with sections "
+                        f"{', '.join(_SECTIONS)}")
+    for key in raw:
+        if key not in _SECTIONS:
+            raise _unknown("", key, _SECTIONS)
+    if "wing" not in raw:
+        raise CaseError("wing: required section is missing")
+    wing = Wing(**_check_mapping("wing", raw["wing"], _WING))
+    inertia_floor = wing.mass * wing.mass_offset**2
+    if wing.pitch_inertia <= inertia_floor:
+        raise CaseError(
+            f"wing.pitch_inertia = {_fmt(wing.pitch_inertia)}: must exceed mass * "
+            f"((mass_axis - elastic_axis) * chord)^2 = {_fmt(inertia_floor)} kg m^2/m"
+        )
+    stores_raw = raw.get("stores") or []
+    if not isinstance(stores_raw, list):
+        raise CaseError(f"stores = {stores_raw!r}: must be a list of stores")
+    stores = tuple(
+        Store(**_check_mapping(f"stores[{i}]", s, _STORE)) for i, s in enumerate(stores_raw)
+    )
+    tip_raw = raw.get("tip_store")
+    tip = None
+    if tip_raw is not None:
+        tip = Store(position=1.0, **_check_mapping("tip_store", tip_raw, _TIP_STORE))
+
+    def section(name: str, cls: Callable[..., Any]) -> Any:
+        return cls(**_check_mapping(name, raw.get(name) or {}, _SECTIONS[name]))
+
+    return Case(
+        wing=wing,
+        stores=stores,
+        tip_store=tip,
+        flow=section("flow", Flow),
+        aero=section("aero", Aero),
+        static=section("static", Static),
+        solver=section("solver", Solver),
+    )
+
+
+class _SafeLoader(yaml.SafeLoader):
+    """``yaml.SafeLoader`` that also reads YAML 1.2 floats such as ``9.77e6`` as numbers."""
+
+
+_SafeLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
+
+
+def load_case(source: str | Path | Mapping[str, Any] | Case) -> Case:
+    """Load and validate a case from a YAML file path or a nested dict.
+
+    Parameters
+    ----------
+    source
+        Path of a YAML file, a dict with the case's sections, or a :class:`Case`.
+
+    Returns
+    -------
+    Case
+        The validated case with every default filled in.
+
+    Raises
+    ------
+    CaseError
+        One line naming the offending key path, its value and the allowed range.
+
+    Examples
+    --------
+    >>> from wingstore import load_case, goland_case
+    >>> raw = goland_case().to_dict()
+    >>> raw["stores"] = [{"mass_ratio": 0.7, "position": 0.5}]
+    >>> load_case(raw).stores[0].position
+    0.5
+    """
+    if isinstance(source, Case):
+        return source
+    if isinstance(source, str | Path):
+        path = Path(source)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise CaseError(f"{path}: cannot read case file ({exc.strerror})") from None
+        try:
+            source = yaml.load(text, Loader=_SafeLoader)
+        except yaml.YAMLError as exc:
+            where = getattr(exc, "problem_mark", None)
+            line = f" at line {where.line + 1}" if where else ""
+            raise CaseError(f"{path}: not valid YAML{line}") from None
+    return _validate(source)

@@ -1,0 +1,206 @@
+"""The wing/store structural model: equivalent plate, Galerkin fields, stiffness and mass.
+
+The reduced eighth-order plate-beam of the paper (Eqs. 1-17) in the fields
+f2 (called ``psi`` here), g2, theta and h, with the reference axis on the
+elastic axis (x0 = 0).  R = 0 is the Kirchhoff limit, imposed exactly as
+f2 = -h', g2 = theta' (paper, after Eq. 4f).  Derivations:
+docs/theory.md, sections 2-5.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from .basis import gauss_points, trial_functions
+from .case import Case, Store, Wing
+
+__all__ = ["EquivalentPlate", "Galerkin", "equivalent_plate"]
+
+#: Names of the physical quantities a :class:`Galerkin` maps the unknowns onto.
+QUANTITIES = ("h", "dh", "theta", "dtheta", "psi", "dpsi", "g", "dg")
+
+
+@dataclass(frozen=True)
+class EquivalentPlate:
+    """Stiffness quantities of the equivalent plate behind a wing's beam data (SI).
+
+    See docs/theory.md, section 3.  ``bending_shear`` and ``warping_shear``
+    are ``inf`` in the Kirchhoff limit R = 0.
+    """
+
+    thickness: float  # t, m
+    youngs_modulus: float  # E, Pa
+    inplane_shear_modulus: float  # G12, Pa, chosen so that the plate has the wing's GJ
+    transverse_shear_modulus: float  # G' = E / R, Pa
+    bending: float  # EI = Q22 t^3 c / 12, N m^2
+    torsion: float  # GJ = 4 G12 t^3 c / 12, N m^2
+    warping: float  # E Gamma = Q22 t^3 c^3 / 144 (0 without warping restraint), N m^4
+    bending_shear: float  # G' t c, N
+    warping_shear: float  # G' t c^3 / 12, N m^2
+
+
+def equivalent_plate(wing: Wing) -> EquivalentPlate:
+    """Map a wing's beam data onto the plate model's stiffness quantities.
+
+    A homogeneous transversely isotropic plate of thickness t = (t/c) c and
+    chord c, centred on the elastic axis (docs/theory.md, section 3).
+
+    Examples
+    --------
+    >>> from wingstore import goland_case
+    >>> p = equivalent_plate(goland_case().wing)
+    >>> round(p.bending / goland_case().wing.bending_stiffness, 12)
+    1.0
+    """
+    c = wing.chord
+    t = wing.plate_thickness_ratio * c
+    nu = wing.poisson_ratio
+    q22 = 12.0 * wing.bending_stiffness / (c * t**3)  # E / (1 - nu^2), Eq. (16a)
+    e = q22 * (1.0 - nu**2)
+    g12 = 3.0 * wing.torsion_stiffness / (c * t**3)
+    g_t = math.inf if wing.shear_ratio == 0 else e / wing.shear_ratio
+    return EquivalentPlate(
+        thickness=t,
+        youngs_modulus=e,
+        inplane_shear_modulus=g12,
+        transverse_shear_modulus=g_t,
+        bending=wing.bending_stiffness,
+        torsion=wing.torsion_stiffness,
+        warping=wing.bending_stiffness * c**2 / 12.0 if wing.warping else 0.0,
+        bending_shear=g_t * t * c,
+        warping_shear=g_t * t * c**3 / 12.0,
+    )
+
+
+class Galerkin:
+    """Extended-Galerkin discretisation of a case: n trial functions per field.
+
+    The unknown vector holds the modal amplitudes of the independent fields,
+    ``[T, H]`` in the Kirchhoff limit and ``[F, G, T, H]`` otherwise (paper,
+    Eq. 17).  :meth:`at` maps it onto every physical quantity at given span
+    stations, so that stiffness, mass, store and aerodynamic terms are all
+    assembled by the same few lines.
+
+    ``terms`` overrides ``case.solver.terms``.
+
+    Examples
+    --------
+    >>> from wingstore import goland_case
+    >>> gal = Galerkin(goland_case())
+    >>> gal.size
+    14
+    """
+
+    def __init__(self, case: Case, terms: int | None = None):
+        self.case = case
+        self.n = case.solver.terms if terms is None else terms
+        self.kirchhoff = case.wing.shear_ratio == 0
+        self.plate = equivalent_plate(case.wing)
+        w = case.wing
+        # Root conditions (13a-e): k = number of vanishing root derivatives.
+        if self.kirchhoff:
+            # f2(0) = 0 is h'(0) = 0; g2(0) = 0 (warping restraint) is theta'(0) = 0.
+            self.fields = {"theta": 2 if w.warping else 1, "h": 2}
+        else:
+            self.fields = {"psi": 1, "g": 1 if w.warping else 0, "theta": 1, "h": 1}
+        self.size = self.n * len(self.fields)
+        self._quad_eta, self._quad_w = gauss_points(self.n + 4)
+
+    def block(self, name: str) -> slice:
+        """Slice of the unknown vector holding the amplitudes of field ``name``."""
+        i = list(self.fields).index(name)
+        return slice(i * self.n, (i + 1) * self.n)
+
+    def at(self, eta: np.ndarray) -> dict[str, np.ndarray]:
+        """Matrices (len(eta), size) mapping the unknowns onto each quantity of QUANTITIES.
+
+        Units: h in m (the amplitudes of h are scaled by l), angles in rad,
+        g2 in rad/m, derivatives with respect to x2 in 1/m.
+        """
+        eta = np.atleast_1d(np.asarray(eta, dtype=float))
+        lsp = self.case.wing.semispan
+        zero = np.zeros((eta.size, self.size))
+        out = {q: zero.copy() for q in QUANTITIES}
+        for name, clamp in self.fields.items():
+            phi = trial_functions(self.n, clamp, eta)
+            scale = {"h": lsp, "g": 1.0 / lsp}.get(name, 1.0)
+            sl = self.block(name)
+            value, slope, curvature = (scale * phi[d] / lsp**d for d in range(3))
+            if name == "h":
+                out["h"][:, sl], out["dh"][:, sl] = value, slope
+                if self.kirchhoff:  # f2 = -h'
+                    out["psi"][:, sl], out["dpsi"][:, sl] = -slope, -curvature
+            elif name == "theta":
+                out["theta"][:, sl], out["dtheta"][:, sl] = value, slope
+                if self.kirchhoff:  # g2 = theta'
+                    out["g"][:, sl], out["dg"][:, sl] = slope, curvature
+            else:
+                out[name][:, sl], out["d" + name][:, sl] = value, slope
+        return out
+
+    @cached_property
+    def quadrature(self) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """Field maps at the Gauss points and the weights of dx2 (m)."""
+        return self.at(self._quad_eta), self._quad_w * self.case.wing.semispan
+
+    def integral(self, pairs: list[tuple[float, str, str]]) -> np.ndarray:
+        """Sum over (coefficient, a, b) of the span integral of coefficient * a^T b."""
+        fields, w = self.quadrature
+        out = np.zeros((self.size, self.size))
+        for coef, a, b in pairs:
+            out += coef * (fields[a].T * w) @ fields[b]
+        return out
+
+    @cached_property
+    def stiffness(self) -> np.ndarray:
+        """Strain-energy matrix (docs/theory.md, Eq. T3.4), symmetric positive definite."""
+        p = self.plate
+        terms = [(p.bending, "dpsi", "dpsi"), (p.warping, "dg", "dg")]
+        # (GJ/4)(theta' + g2)^2 = (GJ/4)(theta'^2 + 2 theta' g2 + g2^2)
+        terms += [(p.torsion / 4, "dtheta", "dtheta"), (p.torsion / 4, "g", "g"),
+                  (p.torsion / 4, "dtheta", "g"), (p.torsion / 4, "g", "dtheta")]
+        if not self.kirchhoff:
+            for s, a, b, sign in ((p.bending_shear, "psi", "dh", 1.0),
+                                  (p.warping_shear, "g", "dtheta", -1.0)):
+                terms += [(s, a, a), (s, b, b), (sign * s, a, b), (sign * s, b, a)]
+        return self.integral(terms)
+
+    def store_maps(self, store: Store) -> tuple[np.ndarray, np.ndarray]:
+        """Rows mapping the unknowns onto a store's heave at its c.g. and its pitch.
+
+        Store pitch in the stream direction alpha = theta cos L + f2 sin L;
+        c.g. heave w = h - E alpha (docs/theory.md, Eq. T5.1; paper Eq. 7).
+        """
+        lam = math.radians(self.case.wing.sweep)
+        q = self.at(np.array([store.position]))
+        alpha = math.cos(lam) * q["theta"][0] + math.sin(lam) * q["psi"][0]
+        heave = q["h"][0] - store.offset * self.case.wing.chord * alpha
+        return heave, alpha
+
+    @cached_property
+    def mass(self) -> np.ndarray:
+        """Kinetic-energy matrix of wing and stores (docs/theory.md, Eqs. T5.2-T5.3)."""
+        w = self.case.wing
+        d = w.mass_offset
+        out = self.integral([(w.mass, "h", "h"), (-w.mass * d, "h", "theta"),
+                             (-w.mass * d, "theta", "h"), (w.pitch_inertia, "theta", "theta")])
+        for store in self.case.all_stores:
+            m_s = store.mass_ratio * w.mass * w.semispan
+            k_s = store.gyration * w.chord
+            heave, alpha = self.store_maps(store)
+            out += m_s * (np.outer(heave, heave) + k_s**2 * np.outer(alpha, alpha))
+        return out
+
+    @cached_property
+    def store_weight(self) -> np.ndarray:
+        """Generalised forces of the store weights (the m g terms of Eqs. 12 and 15)."""
+        w = self.case.wing
+        out = np.zeros(self.size)
+        for store in self.case.all_stores:
+            heave, _ = self.store_maps(store)
+            out -= store.mass_ratio * w.mass * w.semispan * self.case.flow.gravity * heave
+        return out

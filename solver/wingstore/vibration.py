@@ -1,0 +1,133 @@
+"""Free vibration of the wing with its stores (the paper's section "Free Vibration")."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from .case import Case, load_case
+from .structure import Galerkin
+
+__all__ = ["Modes", "label_modes", "modes"]
+
+#: Span stations (eta) at which mode shapes are reported.
+SHAPE_ETA = np.linspace(0.0, 1.0, 21)
+
+
+@dataclass(frozen=True)
+class Modes:
+    """Natural modes, ascending in frequency.
+
+    Attributes
+    ----------
+    frequencies_hz
+        Natural frequencies, Hz.
+    labels
+        ``"1st bending"``, ``"1st torsion"``, ... by the mode's share of strain energy.
+    bending_share
+        Fraction of each mode's strain energy that is bending (and bending shear).
+    eta
+        Span stations of the mode shapes.
+    heave, twist
+        Mode shapes h (m) and theta (rad) at ``eta``, one row per mode,
+        scaled so that the larger of max|h|/b and max|theta| is 1.
+    vectors
+        Galerkin amplitudes, one column per mode, normalised to unit modal mass.
+    """
+
+    frequencies_hz: np.ndarray
+    labels: tuple[str, ...]
+    bending_share: np.ndarray
+    eta: np.ndarray
+    heave: np.ndarray
+    twist: np.ndarray
+    vectors: np.ndarray
+
+
+def _ordinal(k: int) -> str:
+    suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"{k}{suffix}"
+
+
+def label_modes(bending_share: np.ndarray) -> tuple[str, ...]:
+    """Name modes "1st bending", "1st torsion", ... counting each family separately.
+
+    Examples
+    --------
+    >>> label_modes(np.array([0.99, 0.02, 0.97]))
+    ('1st bending', '1st torsion', '2nd bending')
+    """
+    count = {"bending": 0, "torsion": 0}
+    out = []
+    for share in bending_share:
+        family = "bending" if share >= 0.5 else "torsion"
+        count[family] += 1
+        out.append(f"{_ordinal(count[family])} {family}")
+    return tuple(out)
+
+
+def bending_energy_share(gal: Galerkin, vectors: np.ndarray) -> np.ndarray:
+    """Share of bending in the strain energy of each column of ``vectors``."""
+    p = gal.plate
+    k_bend = gal.integral([(p.bending, "dpsi", "dpsi")])
+    if not gal.kirchhoff:
+        k_bend = k_bend + gal.integral([(p.bending_shear, a, b) for a in ("psi", "dh")
+                                        for b in ("psi", "dh")])
+    total = np.einsum("ij,ik,kj->j", vectors, gal.stiffness, vectors)
+    bend = np.einsum("ij,ik,kj->j", vectors, k_bend, vectors)
+    return np.clip(bend / total, 0.0, 1.0)
+
+
+def modes(case: Case | dict, count: int | None = None) -> Modes:
+    """Natural frequencies and mode shapes of the wing with its stores.
+
+    Solves K x = w^2 M x as the symmetric-definite problem M x = (1/w^2) K x,
+    so massless fields (f2, g2 without rotary inertia) give no spurious modes.
+
+    Parameters
+    ----------
+    case
+        The configuration (a :class:`~wingstore.Case` or its dict form).
+    count
+        Number of modes to return; default: every mode the basis resolves.
+
+    Examples
+    --------
+    >>> from wingstore import goland_case
+    >>> m = modes(goland_case(), count=3)
+    >>> [round(float(f), 1) for f in m.frequencies_hz]
+    [7.7, 15.2, 38.8]
+    >>> m.labels  # the 38.8 Hz mode holds more torsion than bending strain energy
+    ('1st bending', '1st torsion', '2nd torsion')
+    """
+    case = load_case(case)
+    gal = Galerkin(case)
+    mu, vec = scipy.linalg.eigh(gal.mass, gal.stiffness)
+    order = np.argsort(mu)[::-1]
+    mu, vec = mu[order], vec[:, order]
+    keep = mu > 1e-12 * mu[0]
+    mu, vec = mu[keep], vec[:, keep]
+    if count is not None:
+        mu, vec = mu[:count], vec[:, :count]
+    vec = vec / np.sqrt(np.einsum("ij,ik,kj->j", vec, gal.mass, vec))
+    omega = 1.0 / np.sqrt(mu)
+    share = bending_energy_share(gal, vec)
+    q = gal.at(SHAPE_ETA)
+    heave, twist = (q["h"] @ vec).T, (q["theta"] @ vec).T
+    b = case.wing.chord / 2.0
+    size = np.maximum(np.abs(heave).max(axis=1) / b, np.abs(twist).max(axis=1))
+    pick = np.where(np.abs(heave).max(axis=1) / b >= np.abs(twist).max(axis=1),
+                    heave[np.arange(len(mu)), np.abs(heave).argmax(axis=1)] / b,
+                    twist[np.arange(len(mu)), np.abs(twist).argmax(axis=1)])
+    sign = np.sign(pick) / size
+    return Modes(
+        frequencies_hz=omega / (2.0 * np.pi),
+        labels=label_modes(share),
+        bending_share=share,
+        eta=SHAPE_ETA.copy(),
+        heave=heave * sign[:, None],
+        twist=twist * sign[:, None],
+        vectors=vec,
+    )

@@ -1,0 +1,57 @@
+"""Convergence of the extended Galerkin solution under refinement (n = 2..20).
+
+Rayleigh-Ritz on nested trial spaces: frequencies converge monotonically
+from above; so does the divergence pressure of the unswept wing (a
+Rayleigh quotient of torsion alone).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import wingstore
+from tests.conftest import goland_dict
+
+TERMS = range(2, 13)
+
+
+@pytest.mark.parametrize("shear_ratio", [0.0, 100.0])
+def test_frequencies_converge_monotonically_from_above(shear_ratio):
+    series = np.array([
+        wingstore.modes(goland_dict(wing={"shear_ratio": shear_ratio},
+                                    solver={"terms": n}), count=3).frequencies_hz
+        for n in TERMS])
+    steps = np.diff(series, axis=0)
+    assert np.all(steps <= 1e-9 * series[1:])
+    assert np.all(np.abs(steps[-1]) <= 1e-8 * series[-1])  # converged by n = 12
+
+
+def test_divergence_converges_monotonically_from_above():
+    series = np.array([wingstore.divergence(goland_dict(solver={"terms": n})).pressure_pa
+                       for n in TERMS])
+    assert np.all(np.diff(series) <= 1e-9 * series[1:])
+    assert abs(series[-1] - series[-2]) <= 1e-10 * series[-1]
+
+
+def test_well_conditioned_up_to_twenty_terms():
+    """No loss of accuracy from n = 14 to n = 20: the basis stays well conditioned."""
+    case = {"wing": {"shear_ratio": 100.0, "warping": True, "sweep": -30.0}}
+    f14, f20 = (wingstore.modes(goland_dict(**case, solver={"terms": n}), count=4).frequencies_hz
+                for n in (14, 20))
+    np.testing.assert_allclose(f20, f14, rtol=1e-8)
+    q14, q20 = (wingstore.divergence(goland_dict(**case, solver={"terms": n})).pressure_pa
+                for n in (14, 20))
+    assert q20 == pytest.approx(q14, rel=1e-8)
+
+
+def test_store_frequencies_converge_from_above_to_twenty_terms():
+    """A concentrated store makes the exact modes piecewise smooth, so convergence is
+    algebraic, not spectral; it must still be monotone from above up to n = 20."""
+    case = {"wing": {"sweep": -30.0}, "stores": [{"mass_ratio": 0.7, "position": 0.5,
+                                                  "offset": 0.1, "gyration": 0.1}]}
+    series = np.array([wingstore.modes(goland_dict(**case, solver={"terms": n}),
+                                       count=4).frequencies_hz for n in range(4, 21, 2)])
+    steps = np.diff(series, axis=0)
+    assert np.all(steps <= 1e-9 * series[1:])
+    assert np.all(np.abs(steps[-1]) < np.abs(steps[0]) * 0.1)
