@@ -47,3 +47,13 @@ def test_divergence_speed_is_flight_speed_of_normal_pressure():
 def test_strongly_swept_back_wing_does_not_diverge():
     d = wingstore.divergence(goland_dict(wing={"sweep": 45.0}))
     assert d.pressure_pa is None and d.speed_m_s is None
+
+
+@pytest.mark.parametrize("ratio", [0.3, 0.7])
+def test_static_twist_closed_form_unswept(ratio):
+    """Unswept clean uniform wing: GJ theta'' = -q_n c e a0 (theta_0 + theta) gives
+    theta_eff / theta_0 = cos(k (l - x)) / cos(k l) with k l = (pi / 2) sqrt(q_n / q_div)."""
+    r = wingstore.static_response(goland_dict(solver={"terms": 10}), pressure_ratio=ratio)
+    kl = math.pi / 2 * math.sqrt(ratio)
+    np.testing.assert_allclose(r.theta_eff_ratio, np.cos(kl * (1 - r.eta)) / math.cos(kl),
+                               rtol=1e-6)
