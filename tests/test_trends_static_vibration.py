@@ -1,4 +1,4 @@
-"""The static and vibration behaviours the paper states (../shared/reference/figures.md, items 1-5)."""
+"""Static and vibration behaviours the paper states (figures.md, items 1-5)."""
 
 from __future__ import annotations
 

@@ -9,11 +9,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import scipy.special
 
 from .case import Case
 from .structure import Galerkin
 
-__all__ = ["aerodynamic_offset", "lift_slope", "static_aero"]
+__all__ = ["UnsteadyAero", "aerodynamic_offset", "lift_slope", "static_aero", "theodorsen"]
 
 
 def lift_slope(case: Case) -> float:
@@ -54,3 +55,106 @@ def static_aero(gal: Galerkin) -> tuple[np.ndarray, np.ndarray]:
     virtual = fields["h"] + aerodynamic_offset(case) * fields["theta"]
     angle = fields["theta"] - math.tan(math.radians(case.wing.sweep)) * fields["dh"]
     return (virtual.T * scale) @ angle, virtual.T @ scale
+
+
+# ------------------------------------------------------------------ unsteady
+def theodorsen(k: np.ndarray | float, kind: str = "exact") -> np.ndarray:
+    """Theodorsen's function C(k) = F + iG for motion ~ exp(i w t).
+
+    ``"exact"``: C = H1(k) / (H1(k) + i H0(k)), Hankel functions of the second
+    kind; ``"rational"``: the paper's Eq. (23) with G's sign for exp(i w t)
+    (../shared/reference/benchmarks.md, section 3).  C(0) = 1 for "exact".
+
+    Examples
+    --------
+    >>> c = theodorsen(0.5)
+    >>> round(float(c.real), 4), round(float(c.imag), 4)
+    (0.5979, -0.1507)
+    """
+    k = np.asarray(k, dtype=float)
+    if kind == "rational":
+        f = np.polyval([0.500502, 0.512607, 0.210400, 0.021573], k) / np.polyval(
+            [1.0, 1.035378, 0.251239, 0.021508], k)
+        g = -np.polyval([0.000146, 0.122397, 0.327214, 0.001995], k) / np.polyval(
+            [1.0, 2.481481, 0.934530, 0.089318], k)
+        return f + 1j * g
+    safe = np.where(k > 0.0, k, 1.0)
+    h1, h0 = scipy.special.hankel2(1, safe), scipy.special.hankel2(0, safe)
+    return np.where(k > 0.0, h1 / (h1 + 1j * h0), 1.0 + 0.0j)
+
+
+def _noncirculatory_operators(variant: str, s: np.ndarray, v_t: float):
+    """Operators replacing d2/dt2 and d/dt in the noncirculatory terms (docs/theory.md, 7).
+
+    Returns the coefficients of (f, f', f'') of each, shape (len(s), 3), s = i w:
+    "circulatory" keeps the unswept terms, "bah" adds V_t d/dy once to each
+    second time derivative (Barmby, Cunningham & Garrick; Bisplinghoff, Ashley
+    & Halfman), "full" replaces d/dt by d/dt + V_t d/dy everywhere.
+    """
+    zero = np.zeros_like(s)
+    if variant == "full":
+        acc = [s * s, 2.0 * s * v_t, zero + v_t * v_t]
+        vel = [s, zero + v_t, zero]
+    else:
+        acc = [s * s, s * v_t if variant == "bah" else zero, zero]
+        vel = [s, zero, zero]
+    return np.stack(acc, axis=-1), np.stack(vel, axis=-1)
+
+
+class UnsteadyAero:
+    """Harmonic strip-theory loads of the swept wing in a reduced basis (paper Eq. 22).
+
+    Theodorsen's thin-airfoil loads on strips normal to the elastic axis, with
+    V_n = V cos L and the spanwise-flow terms of swept strip theory
+    (docs/theory.md, section 7).  Lift slope 2 pi and the aerodynamic centre
+    at quarter chord are implied, as in the paper's Ref. 16 coefficients.
+
+    Parameters
+    ----------
+    gal
+        The Galerkin discretisation.
+    basis
+        Columns spanning the reduced coordinates (e.g. the natural modes).
+    """
+
+    _FIELDS = ("h", "dh", "d2h", "theta", "dtheta", "d2theta")
+
+    def __init__(self, gal: Galerkin, basis: np.ndarray):
+        case = gal.case
+        self.density = case.flow.density
+        self.semichord = case.wing.chord / 2.0
+        self.a = 2.0 * case.wing.elastic_axis - 1.0  # elastic axis aft of mid-chord, in b
+        lam = math.radians(case.wing.sweep)
+        self.cos, self.sin = math.cos(lam), math.sin(lam)
+        self.kind = case.aero.theodorsen
+        self.variant = case.aero.strip_theory
+        fields, w = gal.quadrature
+        # (2, 6, r, r): span integrals of basis^T [h; theta]^T (field q) basis
+        self._blocks = np.array([[basis.T @ ((fields[a].T * w) @ fields[q]) @ basis
+                                  for q in self._FIELDS] for a in ("h", "theta")])
+
+    def coefficients(self, omega: np.ndarray, speed: float) -> np.ndarray:
+        """Complex coefficients (len(omega), 2, 6) of L and M on h, h', h'', theta, theta', theta''.
+
+        ``omega`` > 0 (rad/s), ``speed`` > 0 (m/s); k = omega b / V_n.
+        """
+        rho, b, a = self.density, self.semichord, self.a
+        v_n, v_t = speed * self.cos, speed * self.sin
+        s = 1j * np.atleast_1d(np.asarray(omega, dtype=float))
+        c = theodorsen(s.imag * b / v_n, self.kind)
+        zero = np.zeros_like(s)
+        # -(downwash at 3/4 chord), h positive up: Theodorsen's Q with d/dt -> d/dt + V_t d/dy
+        bracket = np.stack([-s, zero - v_t, zero, v_n + b * (0.5 - a) * s,
+                            zero + b * (0.5 - a) * v_t, zero], axis=-1)
+        acc, vel = _noncirculatory_operators(self.variant, s, v_t)
+        nc = np.pi * rho * b * b
+        lift = nc * np.concatenate([-acc, v_n * vel - b * a * acc], axis=-1)
+        moment = nc * np.concatenate(
+            [-b * a * acc, -v_n * b * (0.5 - a) * vel - b * b * (0.125 + a * a) * acc], axis=-1)
+        circ = (2.0 * np.pi * rho * v_n * b * c)[:, None] * bracket
+        return np.stack([lift + circ, moment + b * (a + 0.5) * circ], axis=1)
+
+    def matrix(self, omega: np.ndarray, speed: float) -> np.ndarray:
+        """Generalised aerodynamic force matrices Q (len(omega), r, r): forces = Q x."""
+        coef = self.coefficients(omega, speed)
+        return np.einsum("wfq,fqij->wij", coef, self._blocks)

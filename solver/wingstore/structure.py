@@ -21,7 +21,7 @@ from .case import Case, Store, Wing
 __all__ = ["EquivalentPlate", "Galerkin", "equivalent_plate"]
 
 #: Names of the physical quantities a :class:`Galerkin` maps the unknowns onto.
-QUANTITIES = ("h", "dh", "theta", "dtheta", "psi", "dpsi", "g", "dg")
+QUANTITIES = ("h", "dh", "d2h", "theta", "dtheta", "d2theta", "psi", "dpsi", "g", "dg")
 
 
 @dataclass(frozen=True)
@@ -131,11 +131,12 @@ class Galerkin:
             sl = self.block(name)
             value, slope, curvature = (scale * phi[d] / lsp**d for d in range(3))
             if name == "h":
-                out["h"][:, sl], out["dh"][:, sl] = value, slope
+                out["h"][:, sl], out["dh"][:, sl], out["d2h"][:, sl] = value, slope, curvature
                 if self.kirchhoff:  # f2 = -h'
                     out["psi"][:, sl], out["dpsi"][:, sl] = -slope, -curvature
             elif name == "theta":
                 out["theta"][:, sl], out["dtheta"][:, sl] = value, slope
+                out["d2theta"][:, sl] = curvature
                 if self.kirchhoff:  # g2 = theta'
                     out["g"][:, sl], out["dg"][:, sl] = slope, curvature
             else:

@@ -1,0 +1,394 @@
+"""Flutter: p-k solution with true damping along the speed axis (paper Eqs. 21-24).
+
+The Galerkin system is reduced, exactly, to its natural modes (all the
+modes the basis resolves; the massless shear fields are condensed out by
+this step) and the aeroelastic roots p = sigma + i w are followed in speed
+by Hassig's p-k method, each root tracked by eigenvector correlation.
+Every zero crossing of sigma is refined to |g| < 1e-8 (docs/theory.md,
+section 8).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+import scipy.optimize
+
+from .aero import UnsteadyAero
+from .case import Case, CaseError, load_case
+from .static import divergence
+from .structure import Galerkin
+from .vibration import modes
+
+__all__ = ["DEFAULT_MAX_SPEED", "VG", "Crossing", "Flutter", "flutter", "vg"]
+
+#: Default top of the speed range searched for flutter, m/s.
+DEFAULT_MAX_SPEED = 500.0
+#: Smallest reduced frequency at which the aerodynamic matrices are evaluated: below it
+#: a root is static (divergence), and Im Q / w would grow like log k.
+K_MIN = 1e-4
+#: Speed intervals of the march before adaptive refinement.
+BASE_STEPS = 40
+#: Damping |g| to which a crossing is refined.
+CROSSING_TOLERANCE = 1e-8
+#: Damping ratio -Re p / |p| above which a root is followed without step control.
+TIGHT_DAMPING_RATIO = 0.5
+#: Relative frequency below which a root is static (a divergence, not flutter).
+STATIC_ROOT = 1e-3
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """A zero crossing of a root's damping in speed.
+
+    ``direction`` is "onset" (stable below, unstable above) or "recovery";
+    ``kind`` is "flutter" or "divergence" (the root is static, w = 0).
+    """
+
+    speed_m_s: float
+    frequency_hz: float
+    reduced_frequency: float
+    mode: str
+    direction: str
+    kind: str
+
+
+@dataclass(frozen=True)
+class Flutter:
+    """Flutter and divergence of a case below ``max_speed_m_s`` (``None``: none found)."""
+
+    flutter_speed_m_s: float | None
+    flutter_frequency_hz: float | None
+    reduced_frequency: float | None
+    flutter_mode: str | None
+    crossings: tuple[Crossing, ...]
+    divergence_speed_m_s: float | None
+    static_divergence_speed_m_s: float | None
+    max_speed_m_s: float
+
+
+@dataclass(frozen=True)
+class VG:
+    """Frequency and damping of every root against speed (the data of a V-g / V-f plot).
+
+    ``damping`` is g = 2 sigma / w (sigma / w_0 for a static root, w = 0);
+    ``decay_rate`` is sigma, 1/s, positive when unstable.
+    """
+
+    speeds_m_s: np.ndarray
+    frequency_hz: np.ndarray  # (speed, mode)
+    damping: np.ndarray
+    decay_rate: np.ndarray
+    labels: tuple[str, ...]
+    converged: np.ndarray  # (speed, mode) bool
+
+
+class _Roots:
+    """The aeroelastic system of one case in modal coordinates and its p-k roots."""
+
+    def __init__(self, case: Case):
+        self.case = case
+        gal = Galerkin(case)
+        nat = modes(case)
+        self.labels = nat.labels
+        self.omega0 = 2.0 * np.pi * nat.frequencies_hz
+        self.aero = UnsteadyAero(gal, nat.vectors)
+        self.r = self.omega0.size
+        self.stiff = np.diag(self.omega0**2)  # modal stiffness; modal mass is the identity
+        self.g_s = case.aero.structural_damping
+        self.b = case.wing.chord / 2.0
+        self.cos = math.cos(math.radians(case.wing.sweep))
+
+    def _pencil(self, omega: np.ndarray, speed: float) -> tuple[np.ndarray, np.ndarray]:
+        """Hassig's p-k matrices D, E (len(omega), r, r): T(p) = p^2 I + p D + E, aero at omega.
+
+        At p = i w this is K (1 + i g_s) - w^2 I - Q(w), the harmonic equation.
+        """
+        q = self.aero.matrix(omega, speed)
+        return (self.g_s * self.stiff - q.imag) / omega[:, None, None], self.stiff - q.real
+
+    def solve(self, speed: float, p: np.ndarray, x: np.ndarray, tol: float = 1e-10,
+              iterations: int = 30) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """p-k roots at ``speed`` near the guesses ``p`` (m,) with vectors ``x`` (m, r).
+
+        Newton's method on T(p, w) x = 0, x_0^H x = 1 (x_0: the guess) with
+        the p-k condition w = Im p built in: the aerodynamic matrices'
+        dependence on w enters the Jacobian (by a finite difference), which
+        makes the system non-holomorphic, so Newton runs on its real form
+        (docs/theory.md, section 8).  Returns the roots (m,), unit vectors
+        (m, r) and whether each converged (m,).
+        """
+        floor = K_MIN * speed * self.cos / self.b
+        p = np.asarray(p, dtype=complex).copy()
+        x0 = np.asarray(x, dtype=complex)
+        x0 = x0 / np.einsum("mi,mi->m", x0.conj(), x0)[:, None]  # x0^H x0 = 1
+        x = x0.copy()
+        m, r = p.size, self.r
+        done = np.zeros(m, dtype=bool)
+        eye = np.eye(r)
+        for _ in range(iterations):
+            todo = np.flatnonzero(~done)
+            pt, xt = p[todo], x[todo]
+            w = np.maximum(np.abs(pt.imag), floor)
+            dw = 1e-6 * w
+            d, e = self._pencil(np.concatenate([w, w + dw]), speed)
+            n = todo.size
+            d, d_w = d[:n], (d[n:] - d[:n]) / dw[:, None, None]
+            e, e_w = e[:n], (e[n:] - e[:n]) / dw[:, None, None]
+            pp = pt[:, None, None]
+            t = pp**2 * eye + pp * d + e
+            jac = np.zeros((n, r + 1, r + 1), dtype=complex)
+            jac[:, :r, :r] = t
+            jac[:, :r, r] = np.einsum("mij,mj->mi", 2 * pp * eye + d, xt)
+            jac[:, r, :r] = x0[todo].conj()
+            # d(residual)/d(Im p) through w = Im p (zero while the root is static)
+            moving = (np.abs(pt.imag) > floor)[:, None]
+            c = np.einsum("mij,mj->mi", pp * d_w + e_w, xt) * moving * np.sign(pt.imag)[:, None]
+            real = np.zeros((n, 2 * r + 2, 2 * r + 2))
+            real[:, : r + 1, : r + 1], real[:, : r + 1, r + 1 :] = jac.real, -jac.imag
+            real[:, r + 1 :, : r + 1], real[:, r + 1 :, r + 1 :] = jac.imag, jac.real
+            real[:, :r, 2 * r + 1] += c.real
+            real[:, r + 1 : 2 * r + 1, 2 * r + 1] += c.imag
+            res = np.concatenate([np.einsum("mij,mj->mi", t, xt),
+                                  (np.einsum("mi,mi->m", x0[todo].conj(), xt) - 1)[:, None]],
+                                 axis=1)
+            sol = np.linalg.solve(real, -np.concatenate([res.real, res.imag], axis=1)[..., None])
+            delta = sol[:, : r + 1, 0] + 1j * sol[:, r + 1 :, 0]
+            x[todo] = xt + delta[:, :r]
+            p[todo] = pt + delta[:, r]
+            small = np.abs(delta[:, r]) <= tol * np.maximum(np.abs(p[todo]), floor)
+            done[todo[small]] = True
+            if done.all():
+                break
+        x = x / np.linalg.norm(x, axis=1)[:, None]
+        return p, x, done
+
+    def damping(self, p: np.ndarray, mode: np.ndarray) -> np.ndarray:
+        """g = 2 sigma / w; for a static root sigma / w_0 of its mode (sign kept)."""
+        w = np.abs(p.imag)
+        static = w <= STATIC_ROOT * self.omega0[mode]
+        return np.where(static, p.real / self.omega0[mode], 2.0 * p.real / np.maximum(w, 1e-300))
+
+    def quasi_steady_divergence(self) -> float | None:
+        """Lowest speed at which K - Re Q(w -> 0, V) is singular (divergence of the dynamic
+        system): Q(0, V) = V^2 Q1, so K y = V^2 Q1 y is a generalized eigenproblem."""
+        q1 = self.aero.matrix(np.array([0.0]), 1.0)[0].real
+        mu = scipy.linalg.eigvals(q1, self.stiff)
+        scale = np.abs(mu).max()
+        real = mu.real[(np.abs(mu.imag) <= 1e-9 * scale) & (mu.real > 1e-10 * scale)]
+        return float(1.0 / math.sqrt(real.max())) if real.size else None
+
+
+@dataclass
+class _March:
+    speeds: list[float]
+    p: list[np.ndarray]
+    vec: list[np.ndarray]
+    converged: list[np.ndarray]
+
+
+def _mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Modal assurance criterion of the rows of a and b (unit vectors): |a^H b|^2."""
+    return np.abs(np.einsum("mi,mi->m", a.conj(), b)) ** 2
+
+
+def _march(roots: _Roots, stops: np.ndarray) -> _March:
+    """Follow every root from the natural modes through the speeds ``stops`` (ascending).
+
+    Each step predicts the roots by linear extrapolation and corrects them
+    with :meth:`_Roots.solve`.  The step is halved whenever a root fails to
+    converge, its eigenvector changes much (MAC < 0.9 against the last
+    speed), two roots land on each other, or a parabola through the last
+    dampings hides a sign change inside the step (a hump mode), so no
+    crossing is stepped over.
+    """
+    r = roots.r
+    out = _March([0.0], [1j * roots.omega0], [np.eye(r, dtype=complex)], [np.ones(r, bool)])
+    g_hist = [np.zeros(r)]
+    min_step = 1e-6 * max(stops[-1], 1.0)
+    for stop in stops:
+        while out.speeds[-1] < stop:
+            v0 = out.speeds[-1]
+            step = stop - v0
+            while True:
+                v = v0 + step
+                if len(out.speeds) >= 2:
+                    frac = step / (v0 - out.speeds[-2])
+                    guess = out.p[-1] + frac * (out.p[-1] - out.p[-2])
+                else:
+                    guess = out.p[-1]
+                p, vec, conv = roots.solve(v, guess, out.vec[-1])
+                g = roots.damping(p, np.arange(r))
+                # Roots damped beyond TIGHT_DAMPING_RATIO (the lag-like pairs that split on
+                # the real axis) cannot reach zero damping within a step; they are followed
+                # without step control.  Divergence is found separately (p = 0).
+                tight = -p.real < TIGHT_DAMPING_RATIO * np.abs(p)
+                ok = (conv[tight].all() and _mac(out.vec[-1][tight], vec[tight]).min() >= 0.9
+                      and not _collided(p[tight], vec[tight])
+                      and not (len(out.speeds) >= 3
+                               and _hidden_crossing(out.speeds[-2:], g_hist[-2:], v, g)))
+                if ok or step <= min_step:
+                    break
+                step /= 2.0
+            out.speeds.append(v)
+            out.p.append(p)
+            out.vec.append(vec)
+            out.converged.append(conv)
+            g_hist.append(g)
+    return out
+
+
+def _hidden_crossing(speeds: list[float], g_hist: list[np.ndarray], v: float,
+                     g: np.ndarray) -> bool:
+    """True if a parabola through the last three dampings crosses zero between the last two
+    speeds while both ends have the same sign (a hump inside the step)."""
+    x = np.array([speeds[0], speeds[1], v])
+    coef = np.polyfit(x, np.stack([g_hist[0], g_hist[1], g]), 2)  # (3, modes)
+    curved = np.abs(coef[0]) > 0.0
+    a2 = np.where(curved, coef[0], 1.0)
+    vertex = -coef[1] / (2 * a2)
+    peak = coef[2] - coef[1] ** 2 / (4 * a2)
+    inside = curved & (vertex > x[1]) & (vertex < x[2])
+    same = np.sign(g_hist[1]) == np.sign(g)
+    return bool(np.any(inside & same & (np.sign(peak) != np.sign(g))))
+
+
+def _collided(p: np.ndarray, vec: np.ndarray) -> bool:
+    """True if two tracked roots converged to the same root (a lost mode)."""
+    close = np.abs(p[:, None] - p[None, :]) <= 1e-6 * np.abs(p)[:, None]
+    same = np.abs(vec.conj() @ vec.T) ** 2 > 0.99
+    return bool(np.any(np.triu(close & same, 1)))
+
+
+def _refine(roots: _Roots, mode: int, march: _March, i: int) -> tuple[float, complex]:
+    """Speed between march points i and i + 1 at which root ``mode`` has zero damping,
+    to |g| < CROSSING_TOLERANCE; each trial speed starts from the nearer march point."""
+    lo, hi = march.speeds[i], march.speeds[i + 1]
+    found: dict[float, complex] = {}
+
+    def g_at(v: float) -> float:
+        near = i if v - lo <= hi - v else i + 1
+        p, _, _ = roots.solve(v, march.p[near][mode : mode + 1],
+                              march.vec[near][mode : mode + 1], tol=1e-14)
+        found[v] = p[0]
+        return float(roots.damping(p, np.array([mode]))[0])
+
+    v = scipy.optimize.brentq(g_at, lo, hi, xtol=1e-13 * hi, rtol=4 * np.finfo(float).eps)
+    if v not in found:
+        g_at(v)
+    return v, found[v]
+
+
+def _crossings(roots: _Roots, march: _March) -> list[Crossing]:
+    """Every oscillatory root's damping crossing, refined, ascending in speed."""
+    out = []
+    g = np.array([roots.damping(p, np.arange(roots.r)) for p in march.p])
+    oscillatory = np.array([np.abs(p.imag) > STATIC_ROOT * roots.omega0 for p in march.p])
+    for j in range(roots.r):
+        sign = np.sign(g[:, j])
+        change = (sign[1:] * sign[:-1] < 0) & oscillatory[1:, j] & oscillatory[:-1, j]
+        for i in np.flatnonzero(change):
+            v, p = _refine(roots, j, march, i)
+            w = abs(p.imag)
+            out.append(Crossing(
+                speed_m_s=v,
+                frequency_hz=w / (2 * np.pi),
+                reduced_frequency=w * roots.b / (v * roots.cos),
+                mode=roots.labels[j],
+                direction="onset" if g[i + 1, j] > 0 else "recovery",
+                kind="flutter",
+            ))
+    return out
+
+
+def _divergence_crossing(roots: _Roots, march: _March, speed: float) -> Crossing:
+    """The divergence as a crossing, attributed to the root nearest p = 0 there."""
+    i = int(np.argmin(np.abs(np.array(march.speeds) - speed)))
+    j = int(np.argmin(np.abs(march.p[i]) / roots.omega0))
+    return Crossing(speed, 0.0, 0.0, roots.labels[j], "onset", "divergence")
+
+
+def _check_speed(name: str, value: float) -> float:
+    if not (isinstance(value, int | float) and math.isfinite(value) and 0 < value <= 1e4):
+        raise CaseError(f"{name} = {value!r}: must be a number in (0, 10000] (m/s)")
+    return float(value)
+
+
+def flutter(case: Case | dict, max_speed: float = DEFAULT_MAX_SPEED) -> Flutter:
+    """Flutter speed, frequency and mode, every damping crossing, and divergence.
+
+    Parameters
+    ----------
+    case
+        The configuration.
+    max_speed
+        Top of the speed range searched, m/s (default DEFAULT_MAX_SPEED).
+
+    Examples
+    --------
+    >>> from wingstore import goland_case
+    >>> f = flutter(goland_case())
+    >>> round(f.flutter_speed_m_s), f.flutter_mode  # Goland & Luke (1948): 137.2 m/s
+    (137, '1st torsion')
+    """
+    case = load_case(case)
+    max_speed = _check_speed("max_speed", max_speed)
+    roots = _Roots(case)
+    stops = np.linspace(max_speed / BASE_STEPS, max_speed, BASE_STEPS)
+    march = _march(roots, stops)
+    crossings = _crossings(roots, march)
+    onsets = [c for c in crossings if c.direction == "onset"]
+    first = min(onsets, key=lambda c: c.speed_m_s) if onsets else None
+    v_div = roots.quasi_steady_divergence()
+    if v_div is not None and v_div <= max_speed:
+        crossings.append(_divergence_crossing(roots, march, v_div))
+    else:
+        v_div = None
+    consistent = case.replace("aero.lift_slope", 2 * math.pi).replace(
+        "aero.aerodynamic_centre", 0.25)
+    static = divergence(consistent).speed_m_s
+    return Flutter(
+        flutter_speed_m_s=first.speed_m_s if first else None,
+        flutter_frequency_hz=first.frequency_hz if first else None,
+        reduced_frequency=first.reduced_frequency if first else None,
+        flutter_mode=first.mode if first else None,
+        crossings=tuple(sorted(crossings, key=lambda c: c.speed_m_s)),
+        divergence_speed_m_s=v_div,
+        static_divergence_speed_m_s=static if static is not None and static <= max_speed
+        else None,
+        max_speed_m_s=max_speed,
+    )
+
+
+def vg(case: Case | dict, speeds: np.ndarray) -> VG:
+    """Frequency and damping of every root at the given speeds (m/s, ascending, > 0).
+
+    Examples
+    --------
+    >>> from wingstore import goland_case
+    >>> data = vg(goland_case(), [50.0, 100.0])
+    >>> data.frequency_hz.shape
+    (2, 14)
+    """
+    case = load_case(case)
+    speeds = np.asarray(speeds, dtype=float)
+    if speeds.ndim != 1 or speeds.size == 0 or np.any(np.diff(speeds) <= 0):
+        raise CaseError("speeds: must be a non-empty ascending list of speeds (m/s)")
+    for v in speeds:
+        _check_speed("speeds", float(v))
+    roots = _Roots(case)
+    march = _march(roots, speeds)
+    keep = [march.speeds.index(v) for v in speeds]  # every stop is a march point
+    p = np.array([march.p[i] for i in keep])
+    idx = np.arange(roots.r)
+    return VG(
+        speeds_m_s=speeds.copy(),
+        frequency_hz=np.abs(p.imag) / (2 * np.pi),
+        damping=np.array([roots.damping(row, idx) for row in p]),
+        decay_rate=p.real,
+        labels=roots.labels,
+        converged=np.array([march.converged[i] for i in keep]),
+    )
