@@ -21,6 +21,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import yaml
 
@@ -370,22 +371,23 @@ def test_cli_rejects_yaml(description: str, tmp_path: Path):
 
 
 #: (description, arguments, substrings of the error line, its prefix).  argparse errors
-#: are prefixed with the sub-command's prog ("wingstore static: error:"), errors raised
+#: are prefixed with the sub-command's prog ("wingstore: error: static:"), errors raised
 #: by the analyses with "wingstore: error:" (cli.main).
 BAD_OPTIONS: list[tuple[str, list[str], tuple[str, ...], str]] = [
     ("static without a load", ["static", "{goland}"],
-     ("one of the arguments --pressure-ratio --pressure is required",), "wingstore static: error:"),
+     ("one of the arguments --pressure-ratio --pressure is required",),
+     "wingstore: error: static:"),
     ("static with both loads", ["static", "{goland}", "--pressure-ratio", "0.5",
                                 "--pressure", "1000"],
-     ("--pressure", "not allowed with argument --pressure-ratio"), "wingstore static: error:"),
+     ("--pressure", "not allowed with argument --pressure-ratio"), "wingstore: error: static:"),
     ("pressure ratio 1.5", ["static", "{goland}", "--pressure-ratio", "1.5"],
      ("pressure_ratio = 1.5", "must be a number in [0, 1)"), "wingstore: error:"),
     ("pressure nan", ["static", "{goland}", "--pressure", "nan"],
-     ("argument --pressure", "'nan' is not a finite number"), "wingstore static: error:"),
+     ("argument --pressure", "'nan' is not a finite number"), "wingstore: error: static:"),
     ("pressure negative", ["static", "{goland}", "--pressure=-5"],
      ("pressure = -5.0", "must be a finite number >= 0 (Pa)"), "wingstore: error:"),
     ("count 0", ["modes", "{goland}", "--count", "0"],
-     ("argument --count", "'0' is not an integer >= 1"), "wingstore modes: error:"),
+     ("argument --count", "'0' is not an integer >= 1"), "wingstore: error: modes:"),
     ("nonexistent case file", ["modes", "{tmp}/missing.yaml"],
      ("{tmp}/missing.yaml: cannot read case file",), "wingstore: error:"),
     ("pressure ratio on a wing that does not diverge",
@@ -408,3 +410,46 @@ def test_cli_rejects_options(description: str, args: list[str], expected: tuple[
     argv = [a.format(**names) for a in args]
     _assert_cli_error(_run_cli(*argv, cwd=tmp_path), tuple(e.format(**names) for e in expected),
                       prefix=prefix)
+
+
+# ---------------------------------------------------------------- edge cases
+@pytest.mark.parametrize(("description", "mutate", "expected"), [
+    ("integer too large for a float", lambda r: r["wing"].update(mass=10**400),
+     ("wing.mass = 1000", "must be a number in (0, 1e+06]")),
+    ("key with a newline stays on one line", lambda r: r["wing"].update({"bad\nkey": 1}),
+     ("wing.bad\\nkey: unknown key",)),
+    ("stores given as 0", lambda r: r.update(stores=0), ("stores = 0", "must be a list")),
+    ("section given as 0", lambda r: r.update(aero=0), ("aero = 0", "must be a mapping")),
+    ("section given as empty list", lambda r: r.update(solver=[]),
+     ("solver = []", "must be a mapping")),
+    ("rigid angle zero", lambda r: r.update(static={"rigid_angle": 0}),
+     ("static.rigid_angle = 0", "nonzero number in [-30, 30]")),
+], ids=lambda x: x if isinstance(x, str) else "")
+def test_edge_case_values(description, mutate, expected):
+    raw = goland_dict()
+    mutate(raw)
+    with pytest.raises(wingstore.CaseError) as info:
+        wingstore.load_case(raw)
+    _assert_one_line(str(info.value), expected)
+
+
+def test_numpy_scalars_are_numbers():
+    """Values computed with numpy (as a sweep produces them) are accepted like Python numbers."""
+    case = wingstore.goland_case().replace("solver.terms", np.int64(8))
+    assert case.solver.terms == 8 and type(case.solver.terms) is int
+    assert wingstore.goland_case().replace("wing.sweep", np.float32(10.0)).wing.sweep == 10.0
+    with pytest.raises(wingstore.CaseError, match=r"wing\.warping"):
+        wingstore.goland_case().replace("wing.warping", np.float64(1.0))
+
+
+@pytest.mark.parametrize(("description", "content", "expected"), [
+    ("not UTF-8", b"\xff\xfe wing", "case file is not UTF-8 text"),
+    ("duplicate key", b"wing:\n  sweep: 10\n  sweep: 20\n", "line 3: duplicate key 'sweep'"),
+], ids=lambda x: x if isinstance(x, str) else "")
+def test_case_file_encoding_and_duplicates(description, content, expected, tmp_path):
+    path = tmp_path / "case.yaml"
+    path.write_bytes(content)
+    with pytest.raises(wingstore.CaseError) as info:
+        wingstore.load_case(path)
+    _assert_one_line(str(info.value), (str(path), expected))
+    _assert_cli_error(_run_cli("modes", path, cwd=tmp_path), (expected,))

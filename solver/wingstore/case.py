@@ -12,6 +12,7 @@ from __future__ import annotations
 import copy
 import difflib
 import math
+import numbers
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field
@@ -49,12 +50,19 @@ class _Num:
         return f"{kind} in {left}{_fmt(self.lo)}, {_fmt(self.hi)}{right}"
 
     def check(self, path: str, value: Any) -> float | int:
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise CaseError(f"{path} = {value!r}: must be {self.describe()}")
-        if self.integer and not (isinstance(value, int) or float(value).is_integer()):
-            raise CaseError(f"{path} = {value!r}: must be {self.describe()}")
-        if not math.isfinite(value):
-            raise CaseError(f"{path} = {value!r}: must be finite, {self.describe()}")
+        # numbers.Real admits numpy scalars; bool (and numpy's bool) are not numbers here
+        if isinstance(value, bool) or type(value).__name__ == "bool" or not isinstance(
+                value, numbers.Real):
+            raise CaseError(f"{path} = {_show(value)}: must be {self.describe()}")
+        try:
+            number = float(value)
+        except OverflowError:
+            raise CaseError(f"{path} = {_show(value)}: must be {self.describe()}") from None
+        if not math.isfinite(number):
+            raise CaseError(f"{path} = {_show(value)}: must be finite, {self.describe()}")
+        if self.integer and not number.is_integer():
+            raise CaseError(f"{path} = {_show(value)}: must be {self.describe()}")
+        value = number
         below = value < self.lo or (self.lo_open and value == self.lo)
         above = value > self.hi or (self.hi_open and value == self.hi)
         if below or above:
@@ -71,7 +79,7 @@ class _Bool:
 
     def check(self, path: str, value: Any) -> bool:
         if not isinstance(value, bool):
-            raise CaseError(f"{path} = {value!r}: must be true or false")
+            raise CaseError(f"{path} = {_show(value)}: must be true or false")
         return value
 
 
@@ -93,13 +101,13 @@ class _Choice:
                 return value
             hint = difflib.get_close_matches(value, self.words, n=1)
             extra = f" (did you mean {hint[0]!r}?)" if hint else ""
-            raise CaseError(f"{path} = {value!r}: must be {self.describe()}{extra}")
+            raise CaseError(f"{path} = {_show(value)}: must be {self.describe()}{extra}")
         if self.number is not None:
             try:
                 return self.number.check(path, value)
             except CaseError:
                 pass
-        raise CaseError(f"{path} = {value!r}: must be {self.describe()}")
+        raise CaseError(f"{path} = {_show(value)}: must be {self.describe()}")
 
 
 _BIG = 1e13  # upper bound for stiffness-like data: far beyond any aircraft wing
@@ -157,8 +165,15 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
+def _show(value: Any, limit: int = 60) -> str:
+    """A value as it goes into a one-line message: repr, escaped, shortened."""
+    text = repr(value).encode("ascii", "backslashreplace").decode("ascii")
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
 def _unknown(path: str, key: Any, allowed: Mapping[str, Any]) -> CaseError:
-    where = f"{path}.{key}" if path else str(key)
+    name = _show(key)[1:-1] if isinstance(key, str) else _show(key)
+    where = f"{path}.{name}" if path else name
     hint = difflib.get_close_matches(str(key), list(allowed), n=1)
     extra = f" (did you mean {hint[0]!r}?)" if hint else ""
     return CaseError(f"{where}: unknown key{extra}; allowed: {', '.join(allowed)}")
@@ -166,7 +181,7 @@ def _unknown(path: str, key: Any, allowed: Mapping[str, Any]) -> CaseError:
 
 def _check_mapping(path: str, raw: Any, spec: Mapping[str, Any]) -> dict[str, Any]:
     if not isinstance(raw, Mapping):
-        raise CaseError(f"{path} = {raw!r}: must be a mapping with keys {', '.join(spec)}")
+        raise CaseError(f"{path} = {_show(raw)}: must be a mapping with keys {', '.join(spec)}")
     for key in raw:
         if key not in spec:
             raise _unknown(path, key, spec)
@@ -299,14 +314,18 @@ def set_path(raw: Mapping[str, Any], path: str, value: Any) -> dict[str, Any]:
         last = i == len(parts) - 1
         where = _join_path(parts[: i + 1])
         if isinstance(part, int):
+            if not isinstance(spec, list):
+                raise CaseError(f"{where}: {_join_path(parts[:i]) or 'the case'} is not a list")
             if not isinstance(node, list) or not -len(node) <= part < len(node):
                 size = len(node) if isinstance(node, list) else 0
                 raise CaseError(f"{where}: no such store; the case has {size} store(s)")
             spec = spec[0]
         else:
-            if not isinstance(spec, Mapping) or part not in spec:
-                allowed = spec if isinstance(spec, Mapping) else {}
-                raise _unknown(_join_path(parts[:i]), part, allowed)
+            if isinstance(spec, list):
+                raise CaseError(f"{_join_path(parts[:i])}: is a list; name an item, "
+                                f"e.g. {_join_path(parts[:i])}[0].{part}")
+            if part not in spec:
+                raise _unknown(_join_path(parts[:i]), part, spec)
             spec = spec[part]
             if not last and part not in node:
                 node[part] = [] if isinstance(spec, list) else {}
@@ -360,9 +379,9 @@ def _validate(raw: Any) -> Case:
             f"wing.pitch_inertia = {_fmt(wing.pitch_inertia)}: must exceed mass * "
             f"((mass_axis - elastic_axis) * chord)^2 = {_fmt(inertia_floor)} kg m^2/m"
         )
-    stores_raw = raw.get("stores") or []
+    stores_raw = [] if raw.get("stores") is None else raw["stores"]
     if not isinstance(stores_raw, list):
-        raise CaseError(f"stores = {stores_raw!r}: must be a list of stores")
+        raise CaseError(f"stores = {_show(stores_raw)}: must be a list of stores")
     stores = tuple(
         Store(**_check_mapping(f"stores[{i}]", s, _STORE)) for i, s in enumerate(stores_raw)
     )
@@ -372,15 +391,20 @@ def _validate(raw: Any) -> Case:
         tip = Store(position=1.0, **_check_mapping("tip_store", tip_raw, _TIP_STORE))
 
     def section(name: str, cls: Callable[..., Any]) -> Any:
-        return cls(**_check_mapping(name, raw.get(name) or {}, _SECTIONS[name]))
+        given = raw.get(name)
+        return cls(**_check_mapping(name, {} if given is None else given, _SECTIONS[name]))
 
+    static = section("static", Static)
+    if static.rigid_angle == 0.0:
+        raise CaseError("static.rigid_angle = 0: must be a nonzero number in [-30, 30] "
+                        "(theta_eff/theta_0 divides by it)")
     return Case(
         wing=wing,
         stores=stores,
         tip_store=tip,
         flow=section("flow", Flow),
         aero=section("aero", Aero),
-        static=section("static", Static),
+        static=static,
         solver=section("solver", Solver),
     )
 
@@ -389,6 +413,18 @@ class _SafeLoader(yaml.SafeLoader):
     """``yaml.SafeLoader`` that also reads YAML 1.2 floats such as ``9.77e6`` as numbers."""
 
 
+def _mapping_without_duplicates(loader: yaml.SafeLoader, node: yaml.MappingNode) -> dict:
+    seen = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node)
+        if key in seen:
+            raise CaseError(f"line {key_node.start_mark.line + 1}: duplicate key {_show(key)}")
+        seen.add(key)
+    return loader.construct_mapping(node)
+
+
+_SafeLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG,
+                            _mapping_without_duplicates)
 _SafeLoader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
     re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
@@ -430,10 +466,18 @@ def load_case(source: str | Path | Mapping[str, Any] | Case) -> Case:
             text = path.read_text(encoding="utf-8")
         except OSError as exc:
             raise CaseError(f"{path}: cannot read case file ({exc.strerror})") from None
+        except UnicodeDecodeError:
+            raise CaseError(f"{path}: case file is not UTF-8 text") from None
         try:
             source = yaml.load(text, Loader=_SafeLoader)
+        except CaseError as exc:  # raised by the loader itself (duplicate key)
+            raise CaseError(f"{path}: {exc}") from None
         except yaml.YAMLError as exc:
             where = getattr(exc, "problem_mark", None)
             line = f" at line {where.line + 1}" if where else ""
             raise CaseError(f"{path}: not valid YAML{line}") from None
+        try:
+            return _validate(source)
+        except CaseError as exc:  # name the file in front of the key path
+            raise CaseError(f"{path}: {exc}") from None
     return _validate(source)

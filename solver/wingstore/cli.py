@@ -23,7 +23,8 @@ from .vibration import modes
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
-        self.exit(2, f"{self.prog}: error: {message}\n")
+        self.exit(2, f"wingstore: error: {self.prog.removeprefix('wingstore ')}: {message}\n"
+                  if self.prog != "wingstore" else f"wingstore: error: {message}\n")
 
 
 def _positive_int(text: str) -> int:

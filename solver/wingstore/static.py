@@ -159,8 +159,6 @@ def static_response(
         q_n = float(pressure)
     a, b = static_aero(gal)
     theta0 = math.radians(case.static.rigid_angle)
-    if theta0 == 0.0:
-        raise CaseError("static.rigid_angle = 0: theta_eff/theta_0 needs a nonzero rigid angle")
     s = np.linalg.solve(gal.stiffness - q_n * a, q_n * theta0 * b + gal.store_weight)
     eta = RESPONSE_ETA if eta is None else np.asarray(eta, dtype=float)
     f = gal.at(eta)
