@@ -15,6 +15,7 @@ from importlib.metadata import PackageNotFoundError, version
 
 from .case import Case, CaseError, Store, load_case
 from .cases import goland_case
+from .flutter_solver import VG, Crossing, Flutter, flutter, vg
 from .static import Divergence, StaticResponse, divergence, static_response
 from .structure import EquivalentPlate, Galerkin, equivalent_plate
 from .vibration import Modes, modes
@@ -25,10 +26,13 @@ except PackageNotFoundError:  # running from a source tree without installation
     __version__ = "0+unknown"
 
 __all__ = [
+    "VG",
     "Case",
     "CaseError",
+    "Crossing",
     "Divergence",
     "EquivalentPlate",
+    "Flutter",
     "Galerkin",
     "Modes",
     "StaticResponse",
@@ -36,8 +40,10 @@ __all__ = [
     "__version__",
     "divergence",
     "equivalent_plate",
+    "flutter",
     "goland_case",
     "load_case",
     "modes",
     "static_response",
+    "vg",
 ]
