@@ -136,12 +136,13 @@ class UnsteadyAero:
     def coefficients(self, omega: np.ndarray, speed: float) -> np.ndarray:
         """Complex coefficients (len(omega), 2, 6) of L and M on h, h', h'', theta, theta', theta''.
 
-        ``omega`` > 0 (rad/s), ``speed`` > 0 (m/s); k = omega b / V_n.
+        ``omega`` > 0 (rad/s), ``speed`` >= 0 (m/s); k = omega b / V_n.
         """
         rho, b, a = self.density, self.semichord, self.a
         v_n, v_t = speed * self.cos, speed * self.sin
         s = 1j * np.atleast_1d(np.asarray(omega, dtype=float))
-        c = theodorsen(s.imag * b / v_n, self.kind)
+        # at V = 0 only the apparent mass remains (the circulatory terms carry a factor V_n)
+        c = theodorsen(s.imag * b / v_n, self.kind) if v_n > 0 else np.zeros_like(s)
         zero = np.zeros_like(s)
         # -(downwash at 3/4 chord), h positive up: Theodorsen's Q with d/dt -> d/dt + V_t d/dy
         bracket = np.stack([-s, zero - v_t, zero, v_n + b * (0.5 - a) * s,

@@ -1,4 +1,4 @@
-"""Command-line interface: ``wingstore {modes,static,divergence} CASE [--json]``.
+"""Command-line interface: ``wingstore {modes,static,divergence,flutter,vg} CASE [--json]``.
 
 A user mistake (bad case, bad option) prints one line to stderr and exits
 with status 2; nothing is written to stdout.
@@ -11,12 +11,14 @@ import json
 import math
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any, NoReturn
 
 import numpy as np
 
 from . import __version__
 from .case import CaseError, load_case
+from .flutter_solver import DEFAULT_MAX_SPEED, flutter, vg
 from .static import divergence, static_response
 from .vibration import modes
 
@@ -65,7 +67,30 @@ def _parser() -> argparse.ArgumentParser:
     load.add_argument("--pressure-ratio", type=_finite, help="q_n / (q_n)_div, in [0, 1)")
     load.add_argument("--pressure", type=_finite, help="normal dynamic pressure q_n, Pa")
     command("divergence", "divergence pressure and speed")
+    p = command("flutter", "flutter speed, frequency and mode, every damping crossing")
+    p.add_argument("--max-speed", type=_finite, default=DEFAULT_MAX_SPEED,
+                   help=f"top of the speed range searched, m/s (default {DEFAULT_MAX_SPEED:g})")
+    p = command("vg", "frequency and damping of the roots against speed (V-g data)")
+    p.add_argument("--speeds", type=_speed_range, required=True, metavar="START:STOP:N",
+                   help="N speeds from START to STOP, m/s")
+    p.add_argument("--out", help="write the data to this NetCDF file")
+    p.add_argument("--plot", help="write a V-f / V-g figure to this PNG (or PDF) file")
     return parser
+
+
+def _speed_range(text: str) -> np.ndarray:
+    parts = text.split(":")
+    try:
+        start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
+        if len(parts) != 3:
+            raise ValueError
+    except (ValueError, IndexError):
+        raise argparse.ArgumentTypeError(f"{text!r} is not START:STOP:N") from None
+    if not (math.isfinite(start) and math.isfinite(stop) and 0 < start < stop <= 1e4
+            and 1 <= count <= 100000):
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: need 0 < START < STOP <= 10000 (m/s) and 1 <= N <= 100000")
+    return np.linspace(start, stop, count)
 
 
 def _modes(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
@@ -105,7 +130,70 @@ def _divergence(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                   f"divergence speed    V   = {d.speed_m_s:.6g} m/s")
 
 
-_COMMANDS = {"modes": _modes, "static": _static, "divergence": _divergence}
+def _flutter(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    f = flutter(load_case(args.case), max_speed=args.max_speed)
+    data = {
+        "flutter_speed_m_s": f.flutter_speed_m_s,
+        "flutter_frequency_hz": f.flutter_frequency_hz,
+        "reduced_frequency": f.reduced_frequency,
+        "flutter_mode": f.flutter_mode,
+        "crossings": [vars(c) for c in f.crossings],
+        "divergence_speed_m_s": f.divergence_speed_m_s,
+        "static_divergence_speed_m_s": f.static_divergence_speed_m_s,
+        "max_speed_m_s": f.max_speed_m_s,
+    }
+    if f.flutter_speed_m_s is None:
+        rows = [f"no flutter below the maximum speed {f.max_speed_m_s:g} m/s"]
+    else:
+        rows = [f"flutter speed      {f.flutter_speed_m_s:.6g} m/s "
+                f"({3.6 * f.flutter_speed_m_s:.6g} km/h)",
+                f"flutter frequency  {f.flutter_frequency_hz:.6g} Hz",
+                f"reduced frequency  {f.reduced_frequency:.6g}",
+                f"flutter mode       {f.flutter_mode}"]
+    div = f.divergence_speed_m_s
+    rows.append("divergence speed   " + (f"{div:.6g} m/s" if div else
+                                         f"none below {f.max_speed_m_s:g} m/s"))
+    rows.append(f"{'speed (m/s)':>12}  {'freq (Hz)':>10}  {'k':>8}  {'direction':<9} "
+                f"{'kind':<10} mode")
+    rows += [f"{c.speed_m_s:>12.4f}  {c.frequency_hz:>10.4f}  {c.reduced_frequency:>8.4f}  "
+             f"{c.direction:<9} {c.kind:<10} {c.mode}" for c in f.crossings]
+    return data, "\n".join(rows)
+
+
+def _vg(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .vg_output import plot_vg, vg_dataset  # xarray and matplotlib only when needed
+
+    case = load_case(args.case)
+    result = vg(case, args.speeds)
+    if args.out:
+        _write_atomic(args.out, lambda tmp: vg_dataset(result, case).to_netcdf(tmp))
+    if args.plot:
+        _write_atomic(args.plot, lambda tmp: plot_vg(result, tmp))
+    data = {"speeds_m_s": result.speeds_m_s.tolist(), "mode_labels": list(result.labels),
+            "frequency_hz": result.frequency_hz.tolist(), "damping": result.damping.tolist()}
+    head = f"{'V (m/s)':>8}" + "".join(f"  {lab[:14]:>14}" for lab in result.labels[:4])
+    rows = [head + "   (frequency Hz / damping g)"]
+    rows += [f"{v:>8.2f}" + "".join(f"  {f:>6.2f}/{g:>7.4f}" for f, g in
+                                     zip(fr[:4], gr[:4], strict=True))
+             for v, fr, gr in zip(result.speeds_m_s, result.frequency_hz, result.damping,
+                                  strict=True)]
+    return data, "\n".join(rows)
+
+
+def _write_atomic(path: str, write: Any) -> None:
+    """Write through a temporary name in the same folder, then rename: no partial file."""
+    target = Path(path)
+    tmp = target.with_name(f".{target.name}.tmp{target.suffix}")
+    try:
+        write(tmp)
+        tmp.replace(target)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise CaseError(f"{path}: cannot write ({exc.strerror})") from None
+
+
+_COMMANDS = {"modes": _modes, "static": _static, "divergence": _divergence,
+             "flutter": _flutter, "vg": _vg}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -74,7 +74,7 @@ class Flutter:
 class VG:
     """Frequency and damping of every root against speed (the data of a V-g / V-f plot).
 
-    ``damping`` is g = 2 sigma / w (sigma / w_0 for a static root, w = 0);
+    ``damping`` is g = 2 sigma / |p| (2 sigma / w for light damping, -2 or 2 for a static root);
     ``decay_rate`` is sigma, 1/s, positive when unstable.
     """
 
@@ -101,6 +101,14 @@ class _Roots:
         self.g_s = case.aero.structural_damping
         self.b = case.wing.chord / 2.0
         self.cos = math.cos(math.radians(case.wing.sweep))
+        # Roots as V -> 0+: the in-vacuo modes loaded by the apparent mass of the air, which
+        # does not vanish with V (docs/theory.md, section 8); the march starts from them.
+        added = self.aero.matrix(np.array([1.0]), 0.0)[0].real  # Q = w^2 M_a at V = 0
+        w2, vec = scipy.linalg.eigh(self.stiff, np.eye(self.r) + added)
+        rows, cols = scipy.optimize.linear_sum_assignment(-np.abs(vec) ** 2)
+        order = np.argsort(rows[np.argsort(cols)])  # start root matching natural mode j
+        self.start_p = 1j * np.sqrt(w2[order])
+        self.start_vec = (vec[:, order] / np.linalg.norm(vec[:, order], axis=0)).T
 
     def _pencil(self, omega: np.ndarray, speed: float) -> tuple[np.ndarray, np.ndarray]:
         """Hassig's p-k matrices D, E (len(omega), r, r): T(p) = p^2 I + p D + E, aero at omega.
@@ -163,14 +171,12 @@ class _Roots:
             done[todo[small]] = True
             if done.all():
                 break
+        # D and E are real, so conj(p) is a root with vector conj(x): the same physical root.
+        # Keep every root on the upper half-plane so that two trackers on one root are seen.
+        lower = p.imag < 0
+        p[lower], x[lower] = p[lower].conj(), x[lower].conj()
         x = x / np.linalg.norm(x, axis=1)[:, None]
         return p, x, done
-
-    def damping(self, p: np.ndarray, mode: np.ndarray) -> np.ndarray:
-        """g = 2 sigma / w; for a static root sigma / w_0 of its mode (sign kept)."""
-        w = np.abs(p.imag)
-        static = w <= STATIC_ROOT * self.omega0[mode]
-        return np.where(static, p.real / self.omega0[mode], 2.0 * p.real / np.maximum(w, 1e-300))
 
     def quasi_steady_divergence(self) -> float | None:
         """Lowest speed at which K - Re Q(w -> 0, V) is singular (divergence of the dynamic
@@ -190,6 +196,11 @@ class _March:
     converged: list[np.ndarray]
 
 
+def damping(p: np.ndarray) -> np.ndarray:
+    """g = 2 Re(p) / |p|: 2 sigma / w for light damping, bounded (+-2 for a static root)."""
+    return 2.0 * p.real / np.abs(p)
+
+
 def _mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Modal assurance criterion of the rows of a and b (unit vectors): |a^H b|^2."""
     return np.abs(np.einsum("mi,mi->m", a.conj(), b)) ** 2
@@ -206,7 +217,7 @@ def _march(roots: _Roots, stops: np.ndarray) -> _March:
     crossing is stepped over.
     """
     r = roots.r
-    out = _March([0.0], [1j * roots.omega0], [np.eye(r, dtype=complex)], [np.ones(r, bool)])
+    out = _March([0.0], [roots.start_p], [roots.start_vec.astype(complex)], [np.ones(r, bool)])
     g_hist = [np.zeros(r)]
     min_step = 1e-6 * max(stops[-1], 1.0)
     for stop in stops:
@@ -221,13 +232,13 @@ def _march(roots: _Roots, stops: np.ndarray) -> _March:
                 else:
                     guess = out.p[-1]
                 p, vec, conv = roots.solve(v, guess, out.vec[-1])
-                g = roots.damping(p, np.arange(r))
+                g = damping(p)
                 # Roots damped beyond TIGHT_DAMPING_RATIO (the lag-like pairs that split on
                 # the real axis) cannot reach zero damping within a step; they are followed
                 # without step control.  Divergence is found separately (p = 0).
                 tight = -p.real < TIGHT_DAMPING_RATIO * np.abs(p)
                 ok = (conv[tight].all() and _mac(out.vec[-1][tight], vec[tight]).min() >= 0.9
-                      and not _collided(p[tight], vec[tight])
+                      and not _collided(p, vec)
                       and not (len(out.speeds) >= 3
                                and _hidden_crossing(out.speeds[-2:], g_hist[-2:], v, g)))
                 if ok or step <= min_step:
@@ -274,7 +285,7 @@ def _refine(roots: _Roots, mode: int, march: _March, i: int) -> tuple[float, com
         p, _, _ = roots.solve(v, march.p[near][mode : mode + 1],
                               march.vec[near][mode : mode + 1], tol=1e-14)
         found[v] = p[0]
-        return float(roots.damping(p, np.array([mode]))[0])
+        return float(damping(p)[0])
 
     v = scipy.optimize.brentq(g_at, lo, hi, xtol=1e-13 * hi, rtol=4 * np.finfo(float).eps)
     if v not in found:
@@ -285,13 +296,15 @@ def _refine(roots: _Roots, mode: int, march: _March, i: int) -> tuple[float, com
 def _crossings(roots: _Roots, march: _March) -> list[Crossing]:
     """Every oscillatory root's damping crossing, refined, ascending in speed."""
     out = []
-    g = np.array([roots.damping(p, np.arange(roots.r)) for p in march.p])
+    g = np.array([damping(p) for p in march.p])
     oscillatory = np.array([np.abs(p.imag) > STATIC_ROOT * roots.omega0 for p in march.p])
     for j in range(roots.r):
         sign = np.sign(g[:, j])
         change = (sign[1:] * sign[:-1] < 0) & oscillatory[1:, j] & oscillatory[:-1, j]
         for i in np.flatnonzero(change):
             v, p = _refine(roots, j, march, i)
+            if abs(damping(np.array([p]))[0]) > CROSSING_TOLERANCE:
+                continue  # g jumps across zero without passing it: not a root of T(p)
             w = abs(p.imag)
             out.append(Crossing(
                 speed_m_s=v,
@@ -383,11 +396,10 @@ def vg(case: Case | dict, speeds: np.ndarray) -> VG:
     march = _march(roots, speeds)
     keep = [march.speeds.index(v) for v in speeds]  # every stop is a march point
     p = np.array([march.p[i] for i in keep])
-    idx = np.arange(roots.r)
     return VG(
         speeds_m_s=speeds.copy(),
         frequency_hz=np.abs(p.imag) / (2 * np.pi),
-        damping=np.array([roots.damping(row, idx) for row in p]),
+        damping=damping(p),
         decay_rate=p.real,
         labels=roots.labels,
         converged=np.array([march.converged[i] for i in keep]),
