@@ -141,6 +141,7 @@ def _flutter(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "divergence_speed_m_s": f.divergence_speed_m_s,
         "static_divergence_speed_m_s": f.static_divergence_speed_m_s,
         "max_speed_m_s": f.max_speed_m_s,
+        "converged": f.converged,
     }
     if f.flutter_speed_m_s is None:
         rows = [f"no flutter below the maximum speed {f.max_speed_m_s:g} m/s"]
@@ -150,6 +151,9 @@ def _flutter(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
                 f"flutter frequency  {f.flutter_frequency_hz:.6g} Hz",
                 f"reduced frequency  {f.reduced_frequency:.6g}",
                 f"flutter mode       {f.flutter_mode}"]
+    if not f.converged:
+        rows.append("warning: some roots did not converge or were followed without step "
+                    "control; check the V-g data")
     div = f.divergence_speed_m_s
     rows.append("divergence speed   " + (f"{div:.6g} m/s" if div else
                                          f"none below {f.max_speed_m_s:g} m/s"))

@@ -32,10 +32,15 @@ DEFAULT_MAX_SPEED = 500.0
 K_MIN = 1e-4
 #: Speed intervals of the march before adaptive refinement.
 BASE_STEPS = 40
+#: Speed points after which the march stops refining steps (a bound on the work).
+MAX_MARCH_POINTS = 3000
 #: Damping |g| to which a crossing is refined.
 CROSSING_TOLERANCE = 1e-8
 #: Damping ratio -Re p / |p| above which a root is followed without step control.
 TIGHT_DAMPING_RATIO = 0.5
+#: Reduced frequency below which a root does not steer the step (quasi-static: near
+#: divergence, where the p-k damping terms Im Q / w and g_s K / w lose their meaning).
+K_QUASI_STATIC = 0.01
 #: Relative frequency below which a root is static (a divergence, not flutter).
 STATIC_ROOT = 1e-3
 
@@ -68,6 +73,7 @@ class Flutter:
     divergence_speed_m_s: float | None
     static_divergence_speed_m_s: float | None
     max_speed_m_s: float
+    converged: bool = True  # False: some speed step was accepted without the step control
 
 
 @dataclass(frozen=True)
@@ -194,6 +200,7 @@ class _March:
     p: list[np.ndarray]
     vec: list[np.ndarray]
     converged: list[np.ndarray]
+    controlled: bool = True  # every step met the step control
 
 
 def damping(p: np.ndarray) -> np.ndarray:
@@ -220,12 +227,13 @@ def _march(roots: _Roots, stops: np.ndarray) -> _March:
     out = _March([0.0], [roots.start_p], [roots.start_vec.astype(complex)], [np.ones(r, bool)])
     g_hist = [np.zeros(r)]
     min_step = 1e-6 * max(stops[-1], 1.0)
+    step = stops[0]
     for stop in stops:
         while out.speeds[-1] < stop:
             v0 = out.speeds[-1]
-            step = stop - v0
+            step = min(2.0 * step, stop - v0)  # grow back after a refined stretch
             while True:
-                v = v0 + step
+                v = stop if step >= stop - v0 else v0 + step
                 if len(out.speeds) >= 2:
                     frac = step / (v0 - out.speeds[-2])
                     guess = out.p[-1] + frac * (out.p[-1] - out.p[-2])
@@ -233,15 +241,22 @@ def _march(roots: _Roots, stops: np.ndarray) -> _March:
                     guess = out.p[-1]
                 p, vec, conv = roots.solve(v, guess, out.vec[-1])
                 g = damping(p)
-                # Roots damped beyond TIGHT_DAMPING_RATIO (the lag-like pairs that split on
-                # the real axis) cannot reach zero damping within a step; they are followed
-                # without step control.  Divergence is found separately (p = 0).
-                tight = -p.real < TIGHT_DAMPING_RATIO * np.abs(p)
+                # Only oscillatory roots (k > K_QUASI_STATIC) damped less than
+                # TIGHT_DAMPING_RATIO steer the step: the others (lag-like pairs split on
+                # the real axis, roots near divergence) cannot
+                # reach zero damping as flutter within a step; divergence is found
+                # separately (p = 0).
+                tight = ((-p.real < TIGHT_DAMPING_RATIO * np.abs(p))
+                         & (np.abs(p.imag) * roots.b > K_QUASI_STATIC * v * roots.cos))
                 ok = (conv[tight].all() and _mac(out.vec[-1][tight], vec[tight]).min() >= 0.9
-                      and not _collided(p, vec)
+                      and not np.any(_coincident(p, vec) & tight & ~_coincident(out.p[-1],
+                                                                               out.vec[-1]))
                       and not (len(out.speeds) >= 3
                                and _hidden_crossing(out.speeds[-2:], g_hist[-2:], v, g)))
-                if ok or step <= min_step:
+                if ok:
+                    break
+                if step <= min_step or len(out.speeds) >= MAX_MARCH_POINTS:
+                    out.controlled = False  # accepted without meeting the step control
                     break
                 step /= 2.0
             out.speeds.append(v)
@@ -267,14 +282,20 @@ def _hidden_crossing(speeds: list[float], g_hist: list[np.ndarray], v: float,
     return bool(np.any(inside & same & (np.sign(peak) != np.sign(g))))
 
 
-def _collided(p: np.ndarray, vec: np.ndarray) -> bool:
-    """True if two tracked roots converged to the same root (a lost mode)."""
+def _coincident(p: np.ndarray, vec: np.ndarray) -> np.ndarray:
+    """Per root: does another tracked root sit on the same root (a lost mode)?
+
+    Only a new coincidence steers the step; one that the step control could not
+    resolve (accepted at the smallest step) is not re-examined at every step.
+    """
     close = np.abs(p[:, None] - p[None, :]) <= 1e-6 * np.abs(p)[:, None]
     same = np.abs(vec.conj() @ vec.T) ** 2 > 0.99
-    return bool(np.any(np.triu(close & same, 1)))
+    both = close & same
+    np.fill_diagonal(both, False)
+    return both.any(axis=1)
 
 
-def _refine(roots: _Roots, mode: int, march: _March, i: int) -> tuple[float, complex]:
+def _refine(roots: _Roots, mode: int, march: _March, i: int) -> tuple[float, complex] | None:
     """Speed between march points i and i + 1 at which root ``mode`` has zero damping,
     to |g| < CROSSING_TOLERANCE; each trial speed starts from the nearer march point."""
     lo, hi = march.speeds[i], march.speeds[i + 1]
@@ -287,6 +308,8 @@ def _refine(roots: _Roots, mode: int, march: _March, i: int) -> tuple[float, com
         found[v] = p[0]
         return float(damping(p)[0])
 
+    if g_at(lo) * g_at(hi) > 0:
+        return None  # the march's sign change does not survive re-solving: a jump, no zero
     v = scipy.optimize.brentq(g_at, lo, hi, xtol=1e-13 * hi, rtol=4 * np.finfo(float).eps)
     if v not in found:
         g_at(v)
@@ -302,9 +325,10 @@ def _crossings(roots: _Roots, march: _March) -> list[Crossing]:
         sign = np.sign(g[:, j])
         change = (sign[1:] * sign[:-1] < 0) & oscillatory[1:, j] & oscillatory[:-1, j]
         for i in np.flatnonzero(change):
-            v, p = _refine(roots, j, march, i)
-            if abs(damping(np.array([p]))[0]) > CROSSING_TOLERANCE:
+            found = _refine(roots, j, march, i)
+            if found is None or abs(damping(np.array([found[1]]))[0]) > CROSSING_TOLERANCE:
                 continue  # g jumps across zero without passing it: not a root of T(p)
+            v, p = found
             w = abs(p.imag)
             out.append(Crossing(
                 speed_m_s=v,
@@ -373,6 +397,7 @@ def flutter(case: Case | dict, max_speed: float = DEFAULT_MAX_SPEED) -> Flutter:
         static_divergence_speed_m_s=static if static is not None and static <= max_speed
         else None,
         max_speed_m_s=max_speed,
+        converged=march.controlled and all(c.all() for c in march.converged),
     )
 
 

@@ -1,0 +1,225 @@
+"""Flutter: Goland validation, Theodorsen's function, and the flutter trends of figures.md.
+
+Reference values: ../shared/reference/benchmarks.md (section 1, Goland wing; section 3,
+Theodorsen); trends: ../shared/reference/figures.md, items 2 and 6-9.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import wingstore
+from tests.conftest import goland_dict
+from wingstore.aero import theodorsen
+
+#: Store of the flutter trend tests (Figs. 11-14): the paper gives no c.g. offset or
+#: inertia; c.g. 0.3 c aft of the elastic axis and K = 0.1 c are chosen here (a store
+#: behind the axis lowers the flutter speed: Runyan & Sewall, NACA TN-1594).
+STORE = {"offset": 0.3, "gyration": 0.1}
+
+
+@pytest.fixture(scope="module")
+def goland_flutter() -> wingstore.Flutter:
+    return wingstore.flutter(goland_dict())
+
+
+def test_goland_flutter_speed_and_frequency(goland_flutter):
+    """Goland & Luke (1948) exact strip-theory solution: 137.2 m/s (1 %), 11.25 Hz (3 %)."""
+    assert goland_flutter.flutter_speed_m_s == pytest.approx(137.2, rel=0.01)
+    assert goland_flutter.flutter_frequency_hz == pytest.approx(11.25, rel=0.03)
+
+
+def test_item7_goland_flutter_is_first_torsion(goland_flutter):
+    """figures.md item 7: classical bending-torsion flutter of the 1st torsion mode."""
+    assert goland_flutter.flutter_mode == "1st torsion"
+    first = goland_flutter.crossings[0]
+    assert (first.kind, first.direction) == ("flutter", "onset")
+
+
+def test_flutter_point_has_zero_damping(goland_flutter):
+    """The root followed from the 1st torsion mode has |g| < 1e-8 at the flutter speed."""
+    data = wingstore.vg(goland_dict(), [goland_flutter.flutter_speed_m_s])
+    j = data.labels.index("1st torsion")
+    assert abs(data.damping[0, j]) < 1e-8
+    assert data.frequency_hz[0, j] == pytest.approx(goland_flutter.flutter_frequency_hz,
+                                                    rel=1e-9)
+
+
+def test_dynamic_divergence_equals_static_for_unswept_wing(goland_flutter):
+    """At zero sweep the quasi-steady limit of the unsteady loads is Eq. (19) with a0 = 2 pi,
+    so the root at p = 0 comes at the static divergence speed (benchmarks.md: 252.3 m/s)."""
+    assert goland_flutter.divergence_speed_m_s == pytest.approx(252.3, rel=5e-3)
+    assert goland_flutter.divergence_speed_m_s == pytest.approx(
+        goland_flutter.static_divergence_speed_m_s, rel=1e-9)
+    assert any(c.kind == "divergence" for c in goland_flutter.crossings)
+
+
+def test_flutter_converges_with_terms(goland_flutter):
+    """n = 4, 7, 10: the flutter speed settles (successive changes shrink, < 0.1 % at 7)."""
+    v4, v10 = (wingstore.flutter(goland_dict(solver={"terms": n})).flutter_speed_m_s
+               for n in (4, 10))
+    v7 = goland_flutter.flutter_speed_m_s
+    assert abs(v10 - v7) < abs(v7 - v4) + 1e-9 * v7
+    assert abs(v10 - v7) < 1e-3 * v7
+
+
+def test_theodorsen_exact_against_tables():
+    """Tabulated C(k) (Bisplinghoff, Ashley & Halfman, Table 5-1) and the limits 1 and 1/2."""
+    k = np.array([0.1, 0.5, 1.0])
+    np.testing.assert_allclose(theodorsen(k).real, [0.8319, 0.5979, 0.5394], atol=1e-4)
+    np.testing.assert_allclose(theodorsen(k).imag, [-0.1723, -0.1507, -0.1003], atol=1e-4)
+    assert theodorsen(0.0) == 1.0
+    assert abs(theodorsen(1e4) - 0.5) < 1e-4
+
+
+def test_rational_theodorsen_fits_exact():
+    """benchmarks.md section 3: the fit of Eq. (23) agrees to about 1e-5 for k in [0.1, 2]
+    (with G's sign for exp(i w t)); it is poor as k -> 0 (G(0) = -0.022)."""
+    k = np.linspace(0.1, 2.0, 200)
+    assert np.abs(theodorsen(k, "rational") - theodorsen(k)).max() < 1e-5
+    assert theodorsen(0.0, "rational").imag == pytest.approx(-0.001995 / 0.089318, rel=1e-9)
+
+
+def test_rational_theodorsen_gives_nearly_the_same_flutter(goland_flutter):
+    rational = wingstore.flutter(goland_dict(aero={"theodorsen": "rational"}))
+    assert rational.flutter_speed_m_s == pytest.approx(goland_flutter.flutter_speed_m_s,
+                                                       rel=1e-3)
+
+
+def test_strip_theory_variants_agree_at_zero_sweep(goland_flutter):
+    """benchmarks.md section 5: the swept strip-theory variants coincide without sweep."""
+    for variant in ("circulatory", "full"):
+        v = wingstore.flutter(goland_dict(aero={"strip_theory": variant})).flutter_speed_m_s
+        assert v == pytest.approx(goland_flutter.flutter_speed_m_s, rel=1e-10)
+
+
+def test_structural_damping_raises_flutter_speed(goland_flutter):
+    damped = wingstore.flutter(goland_dict(aero={"structural_damping": 0.02}))
+    assert damped.flutter_speed_m_s > goland_flutter.flutter_speed_m_s
+
+
+def test_item2_shear_flexibility_lowers_flutter_speed(goland_flutter):
+    """figures.md item 2: R = 100 lowers the flutter speed against R -> 0 (Goland wing)."""
+    speeds = [wingstore.flutter(goland_dict(wing={"shear_ratio": r})).flutter_speed_m_s
+              for r in (10.0, 100.0, 300.0)]
+    assert np.all(np.diff([goland_flutter.flutter_speed_m_s, *speeds]) < 0)
+
+
+def tip_weight(offset: float, shear_ratio: float = 0.0) -> wingstore.Flutter:
+    """Stand-in for Goland & Luke's tip-weight wing (benchmarks.md section 2: its data are
+    not public): the Goland wing with a tip store of 0.2 wing masses, K = 0.1 c."""
+    return wingstore.flutter(goland_dict(wing={"shear_ratio": shear_ratio}, tip_store={
+        "mass_ratio": 0.2, "offset": offset, "gyration": 0.1}))
+
+
+@pytest.mark.parametrize("shear_ratio", [0.0, 100.0])
+def test_item6_tip_weight_cg_aft_lowers_flutter_speed_frequency_changes_less(shear_ratio):
+    """Fig. 10: moving the tip weight's c.g. aft lowers the flutter speed sharply, forward
+    raises it strongly; the flutter frequency changes much less."""
+    results = [tip_weight(e, shear_ratio) for e in (-0.1, 0.0, 0.1, 0.3, 0.5)]
+    v = np.array([r.flutter_speed_m_s for r in results])
+    f = np.array([r.flutter_frequency_hz for r in results])
+    assert np.all(np.diff(v) < 0)
+    assert v[0] / v[1] > 1.1 and v[-1] / v[1] < 0.8
+    assert np.ptp(f) / f.mean() < 0.5 * np.ptp(v) / v.mean()
+
+
+def swept(sweep: float, mass_ratio: float) -> wingstore.Flutter:
+    stores = [{"mass_ratio": mass_ratio, "position": 0.5, **STORE}] if mass_ratio else []
+    return wingstore.flutter(goland_dict(wing={"sweep": sweep}, stores=stores))
+
+
+def test_item8_mid_span_store_lowers_flutter_speed_at_all_sweeps():
+    """Fig. 11: a 0.7 store at mid-span lowers V_F at every sweep, with the clean wing's
+    trend in sweep (lowest near zero sweep, rising both ways)."""
+    sweeps = [-30.0, -15.0, 0.0, 15.0, 30.0]
+    clean = np.array([swept(s, 0.0).flutter_speed_m_s for s in sweeps])
+    store = np.array([swept(s, 0.7).flutter_speed_m_s for s in sweeps])
+    assert np.all(store < clean)
+    for v in (clean, store):
+        assert v[0] > v[2] and v[-1] > v[2]
+
+
+def test_item8_flutter_frequency_falls_towards_forward_sweep():
+    """Fig. 12: approaching the sweep where flutter meets divergence (forward sweep), the
+    flutter frequency falls."""
+    f = [swept(s, 0.0).flutter_frequency_hz for s in (0.0, -15.0, -30.0, -40.0)]
+    assert np.all(np.diff(f) < 0)
+
+
+def positioned(eta: float, mass_ratio: float) -> wingstore.Flutter:
+    return wingstore.flutter(goland_dict(stores=[{"mass_ratio": mass_ratio, "position": eta,
+                                                  **STORE}]))
+
+
+@pytest.mark.parametrize("mass_ratio", [0.1, 0.7])
+def test_item9_store_position_lowers_then_raises_flutter_speed(mass_ratio, goland_flutter):
+    """Fig. 13: from the root to mid-span the flutter speed drops, towards the tip it rises
+    again; even a small store lowers it clearly.  Fig. 14: the frequency falls outboard."""
+    etas = [0.0, 0.2, 0.4, 0.5, 0.7, 0.9, 1.0]
+    results = [positioned(e, mass_ratio) for e in etas]
+    v = np.array([r.flutter_speed_m_s for r in results])
+    f = np.array([r.flutter_frequency_hz for r in results])
+    low = int(np.argmin(v))
+    assert 0.3 <= etas[low] <= 0.7
+    assert np.all(np.diff(v[: low + 1]) < 0) and np.all(np.diff(v[low:]) > 0)
+    assert v[low] < 0.95 * goland_flutter.flutter_speed_m_s
+    assert np.all(np.diff(f) < 0)
+
+
+def test_cli_flutter_json():
+    out = subprocess.run([sys.executable, "-m", "wingstore", "flutter", "examples/goland.yaml",
+                          "--json", "--max-speed", "300"], capture_output=True, text=True,
+                         check=True)
+    data = json.loads(out.stdout)
+    for key in ("flutter_speed_m_s", "flutter_frequency_hz", "reduced_frequency",
+                "flutter_mode", "crossings", "divergence_speed_m_s"):
+        assert key in data
+    assert data["max_speed_m_s"] == 300.0
+    assert data["flutter_speed_m_s"] == pytest.approx(137.2, rel=0.01)
+    assert {c["direction"] for c in data["crossings"]} <= {"onset", "recovery"}
+
+
+def test_cli_flutter_none_below_max_speed():
+    out = subprocess.run([sys.executable, "-m", "wingstore", "flutter", "examples/goland.yaml",
+                          "--json", "--max-speed", "100"], capture_output=True, text=True,
+                         check=True)
+    data = json.loads(out.stdout)
+    assert data["flutter_speed_m_s"] is None and data["divergence_speed_m_s"] is None
+
+
+def test_cli_vg_netcdf_and_plot(tmp_path):
+    nc, png = tmp_path / "vg.nc", tmp_path / "vg.png"
+    subprocess.run([sys.executable, "-m", "wingstore", "vg", "examples/goland.yaml",
+                    "--speeds", "20:200:10", "--out", str(nc), "--plot", str(png)],
+                   capture_output=True, text=True, check=True)
+    with xr.open_dataset(nc) as ds:
+        assert ds["speed"].attrs["units"] == "m s-1"
+        assert ds["frequency"].attrs["units"] == "Hz"
+        assert ds.sizes["speed"] == 10 and "long_name" in ds["damping"].attrs
+        j = list(ds["mode_label"].values).index("1st torsion")
+        g = ds["damping"].isel(mode=j).values
+        # the torsion root goes unstable between 130 and 140 m/s (flutter at 137 m/s)
+        assert g[ds["speed"].values < 130].max() < 0 < g[-1]
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("speeds", ["200:20:10", "0:100:5", "a:b:c", "10:100"])
+def test_cli_vg_rejects_bad_speeds(speeds, tmp_path):
+    nc = tmp_path / "vg.nc"
+    out = subprocess.run([sys.executable, "-m", "wingstore", "vg", "examples/goland.yaml",
+                          "--speeds", speeds, "--out", str(nc)], capture_output=True, text=True)
+    assert out.returncode == 2 and out.stdout == "" and not nc.exists()
+    assert out.stderr.count("\n") == 1 and "--speeds" in out.stderr
+
+
+def test_max_speed_is_checked():
+    with pytest.raises(wingstore.CaseError, match="max_speed"):
+        wingstore.flutter(goland_dict(), max_speed=math.inf)
