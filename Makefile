@@ -15,14 +15,18 @@ $(STAMP): pyproject.toml constraints.txt
 lint: $(STAMP)
 	$(BIN)/ruff check .
 
+# One BLAS thread: numpy and scipy each ship OpenBLAS, and on small matrices they slow each
+# other down when threaded.
 test: lint
-	$(BIN)/python -m pytest
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest
 
 figures: $(STAMP)
 	@echo "make figures: not yet available (the pipeline issue adds the Snakemake DAG)"
 
+# One BLAS thread: numpy's and scipy's OpenBLAS copies slow each other down on small matrices.
 bench: $(STAMP)
-	$(BIN)/python bench/bench_core.py
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python bench/bench_core.py
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python bench/bench_flutter.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache .hypothesis
