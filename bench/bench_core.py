@@ -23,9 +23,10 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import time
 from collections.abc import Callable
 from typing import Any
+
+from timing import positive_int, time_analysis
 
 import wingstore
 from wingstore.cases import GOLAND_WING
@@ -50,31 +51,9 @@ ANALYSES: dict[str, Callable[[wingstore.Case], object]] = {
 }
 
 
-def time_analysis(raw: dict[str, Any], analysis: Callable[[wingstore.Case], object],
-                  repeat: int, warmup: int = WARMUP) -> list[float]:
-    """Wall times (s) of ``analysis`` on a freshly validated case, after ``warmup`` runs."""
-    raw = {**raw, "solver": {"terms": TERMS}}
-    times = []
-    for i in range(warmup + repeat):
-        case = wingstore.load_case(raw)  # fresh case: validation is not timed
-        start = time.perf_counter()
-        analysis(case)
-        elapsed = time.perf_counter() - start
-        if i >= warmup:
-            times.append(elapsed)
-    return times
-
-
-def _positive_int(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer >= 1")
-    return value
-
-
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=_positive_int, default=200,
+    parser.add_argument("--repeat", type=positive_int, default=200,
                         help="timed runs per case and analysis (default 200)")
     args = parser.parse_args(argv)
 
@@ -85,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
           f"{'target ms':>9}")
     for name, raw in CASES.items():
         for label, analysis in ANALYSES.items():
-            times = time_analysis(raw, analysis, args.repeat)
+            times = time_analysis(raw, analysis, args.repeat, WARMUP, TERMS)
             print(f"{name:<{width}}  {label:<10}  {1e3 * statistics.median(times):>9.3f}  "
                   f"{1e3 * min(times):>7.3f}  {TARGET_MS:>9.1f}")
     return 0

@@ -30,12 +30,12 @@ import cProfile
 import os
 import pstats
 import statistics
-import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+from timing import positive_int, time_analysis
 
 import wingstore
 from wingstore.cases import GOLAND_WING
@@ -70,27 +70,13 @@ def rows(v_flutter: float) -> dict[str, tuple[dict[str, Any], Callable[[wingstor
     }
 
 
-def time_analysis(raw: dict[str, Any], analysis: Callable[[wingstore.Case], object],
-                  repeat: int, warmup: int = WARMUP) -> list[float]:
-    """Wall times (s) of ``analysis`` on a freshly validated case, after ``warmup`` runs."""
-    times = []
-    for i in range(warmup + repeat):
-        case = fresh(raw)
-        start = time.perf_counter()
-        analysis(case)
-        elapsed = time.perf_counter() - start
-        if i >= warmup:
-            times.append(elapsed)
-    return times
-
-
 def print_table(v_flutter: float, repeat: int) -> None:
     """Time every row and print median, minimum and (first row) the target, in ms."""
     table = rows(v_flutter)
     width = max(map(len, table))
     print(f"{'case':<{width}}  {'median ms':>9}  {'min ms':>8}  {'target ms':>9}")
     for i, (name, (raw, analysis)) in enumerate(table.items()):
-        times = [1e3 * t for t in time_analysis(raw, analysis, repeat)]
+        times = [1e3 * t for t in time_analysis(raw, analysis, repeat, WARMUP, TERMS)]
         target = f"{TARGET_MS:>9.1f}" if i == 0 else f"{'':>9}"
         print(f"{name:<{width}}  {statistics.median(times):>9.2f}  {min(times):>8.2f}  {target}")
 
@@ -123,17 +109,10 @@ def print_profile(v_flutter: float) -> None:
             print(f"{name:<44}  {calls:>6}  {1e3 * own:>8.2f}  {1e3 * cum:>8.2f}")
 
 
-def _positive_int(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer >= 1")
-    return value
-
-
 def main(argv: list[str] | None = None) -> int:
     """Print the timing table and the profile; always exit 0."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeat", type=_positive_int, default=20,
+    parser.add_argument("--repeat", type=positive_int, default=20,
                         help="timed runs per row (default 20)")
     args = parser.parse_args(argv)
     v_flutter = wingstore.flutter(fresh(CLEAN)).flutter_speed_m_s

@@ -5,13 +5,11 @@ those of ../shared/reference/benchmarks.md (section 1 unless said).  The
 script is deterministic; it prints markdown on stdout and only the wall
 time of the whole run on stderr.
 
-Each flutter solution runs under a time limit (TIME_LIMIT_S): a solution
-that exceeds it (the speed march can stall) is retried once with
-max_speed = LOW_MAX_SPEED, its value marked "*", or else shown as
-"timeout"; a note after the tables lists every timeout.
-Flutter tables whose variant has no well-behaved root near zero frequency
-(rational Theodorsen fit, structural damping) search only up to
-LOW_MAX_SPEED, below the 252 m/s divergence of the Goland wing.
+Every flutter case is solved with the package's default top speed
+(wingstore.flutter_solver.DEFAULT_MAX_SPEED).  A table in which some
+flutter solution has ``Flutter.converged`` False (a speed step accepted
+without the step control) marks the affected cells "†" and names the cases
+in a footnote after the table.
 
 Usage: ``.venv/bin/python docs/tables.py > docs/validation_tables.md``.
 """
@@ -20,12 +18,9 @@ from __future__ import annotations
 
 import itertools
 import math
-import signal
 import sys
 import time
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -43,15 +38,17 @@ THICKNESS_RATIOS = (0.04, 0.07, 0.10, 0.15, 0.20)
 SHEAR_RATIOS = (10.0, 100.0, 1000.0)
 STRUCTURAL_DAMPING = (0.0, 0.01, 0.02, 0.03)
 STRIP_VARIANTS = ("bah", "circulatory", "full")
-#: Top of the flutter search (m/s) for the rational-fit and structural-damping tables.
-LOW_MAX_SPEED = 160.0
-#: Wall-time limit (s) of one flutter solution.
-TIME_LIMIT_S = 10.0
+TIP_OFFSETS = (-0.1, 0.0, 0.1, 0.3, 0.5)
+#: Tip store of the tip-weight stand-in (table i): mass ratio mu_T and K / c.
+TIP_STORE = {"mass_ratio": 0.2, "gyration": 0.1}
 #: Relative changes smaller than this count as "no change" in the monotonicity check.
 NOISE = 1e-12
 DASH = "—"
-#: Descriptions of the flutter solutions that exceeded TIME_LIMIT_S (filled as tables run).
-TIMEOUTS: list[str] = []
+#: Mark of a cell whose flutter solution has Flutter.converged False.
+UNCONVERGED_MARK = "†"
+#: Descriptions of the flutter solutions of the current table with converged False
+#: (filled as a table runs, printed as its footnote and cleared by ``table``).
+UNCONVERGED: list[str] = []
 
 # Reference values (benchmarks.md, section 1; 38.79 Hz: the issue text).
 REF_FREQUENCIES_HZ = (7.66, 15.24, 38.79)
@@ -97,94 +94,43 @@ def table(caption: str, headers: Sequence[str], rows: Sequence[Sequence[str]]) -
     for row in rows:
         print("| " + " | ".join(row) + " |")
     print()
+    if UNCONVERGED:
+        print(f"{UNCONVERGED_MARK} Flutter.converged is False (some speed step was accepted "
+              "without the step control) for: " + "; ".join(UNCONVERGED) + ".")
+        print()
+        UNCONVERGED.clear()
 
 
 # ------------------------------------------------------------ computation
-class FlutterTimeout(Exception):
-    """A flutter solution exceeded TIME_LIMIT_S."""
+def solve_flutter(case: wingstore.Case, what: str) -> wingstore.Flutter:
+    """``wingstore.flutter(case)`` with the default maximum speed; a solution with
+    ``converged`` False is recorded in UNCONVERGED under ``what`` (the case's description)."""
+    result = wingstore.flutter(case, max_speed=DEFAULT_MAX_SPEED)
+    if not result.converged:
+        UNCONVERGED.append(what)
+    return result
 
 
-@contextmanager
-def time_limit(seconds: float) -> Iterator[None]:
-    """Raise FlutterTimeout in the block after ``seconds`` of wall time (POSIX)."""
-
-    def expire(signum: int, frame: object) -> None:
-        raise FlutterTimeout
-
-    previous = signal.signal(signal.SIGALRM, expire)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0.0)
-        signal.signal(signal.SIGALRM, previous)
+def mark(result: wingstore.Flutter) -> str:
+    """UNCONVERGED_MARK if the solution did not converge, else nothing."""
+    return "" if result.converged else UNCONVERGED_MARK
 
 
-@dataclass(frozen=True)
-class Solved:
-    """A flutter solution; ``result`` is ``None`` if every attempt timed out.
-
-    ``fallback`` is True when the first attempt timed out and ``result`` was
-    obtained with ``max_speed = LOW_MAX_SPEED``.
-    """
-
-    result: wingstore.Flutter | None
-    fallback: bool = False
-
-    @property
-    def found(self) -> wingstore.Flutter | None:
-        """The solution if it has a flutter point, else ``None``."""
-        r = self.result
-        return r if r is not None and r.flutter_speed_m_s is not None else None
+def speed_cell(result: wingstore.Flutter, scale: float = 1.0, spec: str = ".2f") -> str:
+    """Flutter speed for a cell: "none ≤ max" or the value times ``scale`` (and the mark)."""
+    if result.flutter_speed_m_s is None:
+        return f"none ≤ {result.max_speed_m_s:g}{mark(result)}"
+    return format(scale * result.flutter_speed_m_s, spec) + mark(result)
 
 
-def _attempt(case: wingstore.Case, max_speed: float) -> wingstore.Flutter | None:
-    """``wingstore.flutter(case, max_speed)``, or ``None`` if it exceeds TIME_LIMIT_S."""
-    try:
-        with time_limit(TIME_LIMIT_S):
-            return wingstore.flutter(case, max_speed=max_speed)
-    except FlutterTimeout:
-        return None
+def flutter_speed(result: wingstore.Flutter) -> float | None:
+    """The flutter speed, ``None`` if there is none below the maximum speed."""
+    return result.flutter_speed_m_s
 
 
-def solve_flutter(case: wingstore.Case, max_speed: float = DEFAULT_MAX_SPEED,
-                  what: str = "") -> Solved:
-    """Flutter of ``case``; after a timeout, once more with max_speed = LOW_MAX_SPEED.
-
-    Each timeout is recorded in TIMEOUTS (with ``what``, the case's description).
-    """
-    result = _attempt(case, max_speed)
-    if result is not None:
-        return Solved(result)
-    TIMEOUTS.append(f"{what} (max_speed {max_speed:g} m/s)")
-    if max_speed <= LOW_MAX_SPEED:
-        return Solved(None)
-    result = _attempt(case, LOW_MAX_SPEED)
-    if result is None:
-        TIMEOUTS.append(f"{what} (max_speed {LOW_MAX_SPEED:g} m/s)")
-    return Solved(result, fallback=result is not None)
-
-
-def speed_cell(solved: Solved, scale: float = 1.0, spec: str = ".2f") -> str:
-    """Flutter speed for a cell: "timeout", "none ≤ max" or the value times ``scale``;
-    a value from the fallback search carries a "*"."""
-    r = solved.result
-    if r is None:
-        return "timeout"
-    star = "*" if solved.fallback else ""
-    if r.flutter_speed_m_s is None:
-        return f"none ≤ {r.max_speed_m_s:g}{star}"
-    return format(scale * r.flutter_speed_m_s, spec) + star
-
-
-def flutter_speed(solved: Solved) -> float | None:
-    """The flutter speed, ``None`` if there is none or the solution timed out."""
-    return solved.found.flutter_speed_m_s if solved.found else None
-
-
-def attribute(solved: Solved, name: str) -> float | None:
+def attribute(result: wingstore.Flutter, name: str) -> float | None:
     """An attribute of the flutter point (e.g. ``flutter_frequency_hz``), ``None`` if none."""
-    return getattr(solved.found, name) if solved.found else None
+    return getattr(result, name) if result.flutter_speed_m_s is not None else None
 
 
 def with_terms(case: wingstore.Case, n: int) -> wingstore.Case:
@@ -263,7 +209,7 @@ def goland_flutter_table() -> None:
 def theodorsen_table() -> None:
     """Tables d1 and d2: exact against rational Theodorsen function, flutter and max |dC|."""
     base = wingstore.goland_case()
-    results = {kind: solve_flutter(base.replace("aero.theodorsen", kind), LOW_MAX_SPEED,
+    results = {kind: solve_flutter(base.replace("aero.theodorsen", kind),
                                    what=f"table d1, {kind}") for kind in ("exact", "rational")}
     names = ("flutter_speed_m_s", "flutter_frequency_hz", "reduced_frequency")
     rows = [[kind, speed_cell(r, spec=".4f"), fmt(attribute(r, names[1]), ".5f"),
@@ -272,7 +218,7 @@ def theodorsen_table() -> None:
                                                     attribute(results["exact"], a)))
                                         for a in names)])
     table("**Table d1.** Goland flutter (n = 7, R = 0) with the exact Theodorsen function and "
-          f"the paper's rational fit, Eq. (23) (max_speed {LOW_MAX_SPEED:g} m/s).",
+          f"the paper's rational fit, Eq. (23) (max_speed {DEFAULT_MAX_SPEED:g} m/s).",
           ["Theodorsen", "V_F (m/s)", "f_F (Hz)", "k_F"], rows)
     rows = []
     for lo in (0.05, 0.1):
@@ -328,14 +274,13 @@ def thickness_table() -> None:
         for shear in SHEAR_RATIOS:
             case = wingstore.goland_case(plate_thickness_ratio=tc, shear_ratio=shear)
             solved = solve_flutter(case, what=f"table f, t/c {tc:g}, R {shear:g}")
-            star = "*" if solved.fallback else ""
-            v_cell = "timeout" if solved.result is None else _ratio(flutter_speed(solved),
-                                                                    v_ref) + star
+            v_cell = _ratio(flutter_speed(solved), v_ref) + mark(solved)
             rows.append([f"{tc:.2f}", f"{shear:g}",
                          *(_ratio(v, r) for v, r in zip(_static_quantities(case), ref,
                                                         strict=True)), v_cell])
     table("**Table f.** Shear-flexibility effect against the equivalent-plate thickness ratio "
-          "t/c (Goland wing, n = 7, no warping, default lift slope): ratios to R = 0, where "
+          "t/c (Goland wing, n = 7, no warping, default lift slope, flutter max_speed "
+          f"{DEFAULT_MAX_SPEED:g} m/s): ratios to R = 0, where "
           f"f_b = {ref[0]:.4f} Hz, f_t = {ref[1]:.4f} Hz, q_D = {ref[2] / 1e3:.3f} kPa, "
           f"V_F = {fmt(v_ref, '.2f')} m/s for every t/c (max relative difference of f_b, f_t, "
           f"q_D over t/c: {spread:.1e}).",
@@ -349,14 +294,14 @@ def damping_table() -> None:
     base = None
     for g_s in STRUCTURAL_DAMPING:
         r = solve_flutter(wingstore.goland_case().replace("aero.structural_damping", g_s),
-                          LOW_MAX_SPEED, what=f"table g, g_s {g_s:g}")
+                          what=f"table g, g_s {g_s:g}")
         base = flutter_speed(r) if g_s == 0.0 else base
         rows.append([f"{g_s:g}", speed_cell(r), speed_cell(r, KMH, ".1f"),
                      fmt(attribute(r, "flutter_frequency_hz"), ".3f"),
                      fmt(attribute(r, "reduced_frequency"), ".4f"),
                      fmt_pct(rel(flutter_speed(r), base))])
     table("**Table g.** Goland flutter (n = 7, R = 0) against structural damping "
-          f"g_s (aero.structural_damping), max_speed {LOW_MAX_SPEED:g} m/s.",
+          f"g_s (aero.structural_damping), max_speed {DEFAULT_MAX_SPEED:g} m/s.",
           ["g_s", "V_F (m/s)", "V_F (km/h)", "f_F (Hz)", "k_F", "V_F vs g_s = 0"], rows)
 
 
@@ -365,9 +310,8 @@ def divergence_table() -> None:
     rows = []
     for sweep in SWEEPS_DIVERGENCE:
         solved = solve_flutter(wingstore.goland_case(sweep=sweep), what=f"table h, {sweep:g}")
-        r = solved.result
-        dyn = None if r is None else r.divergence_speed_m_s
-        static = None if r is None else r.static_divergence_speed_m_s
+        dyn = solved.divergence_speed_m_s
+        static = solved.static_divergence_speed_m_s
         mode = attribute(solved, "flutter_mode")
         rows.append([f"{sweep:+g}", fmt(dyn, ".2f"), fmt(static, ".2f"),
                      fmt_pct(rel(dyn, static)), speed_cell(solved), mode or DASH])
@@ -381,15 +325,32 @@ def divergence_table() -> None:
            "V_F (m/s)", "flutter mode"], rows)
 
 
-def timeout_note() -> None:
-    """List the flutter solutions that exceeded TIME_LIMIT_S, if any."""
-    if not TIMEOUTS:
-        return
-    print(f"**Timeouts.** These `wingstore.flutter` solutions did not return within "
-          f"{TIME_LIMIT_S:g} s (the speed march stalls); a \"*\" marks a value obtained "
-          f"instead with max_speed {LOW_MAX_SPEED:g} m/s, \"timeout\" a cell without one: "
-          + "; ".join(TIMEOUTS) + ".")
-    print()
+def tip_weight_case(offset: float, shear_ratio: float) -> wingstore.Case:
+    """The tip-weight stand-in: Goland wing with TIP_STORE, c.g. ``offset`` chords aft."""
+    case = wingstore.goland_case(shear_ratio=shear_ratio)
+    for key, value in {**TIP_STORE, "offset": offset}.items():
+        case = case.replace(f"tip_store.{key}", value)
+    return case
+
+
+def tip_weight_table() -> None:
+    """Table i: flutter of the tip-weight stand-in against e_T, R = 0 and R = 100."""
+    rows = []
+    for e_t in TIP_OFFSETS:
+        res = [solve_flutter(tip_weight_case(e_t, shear), what=f"table i, e_T {e_t:g}, R {shear:g}")
+               for shear in (0.0, 100.0)]
+        hz = [attribute(r, "flutter_frequency_hz") for r in res]
+        rows.append([f"{e_t:+g}", speed_cell(res[0]), fmt(hz[0], ".3f"), speed_cell(res[1]),
+                     fmt(hz[1], ".3f"), fmt_pct(rel(flutter_speed(res[1]), flutter_speed(res[0]))),
+                     fmt_pct(rel(hz[1], hz[0]))])
+    table("**Table i.** Tip-weight stand-in (Goland wing + tip store mu_T = "
+          f"{TIP_STORE['mass_ratio']:g}, K = {TIP_STORE['gyration']:g} c; NOT Goland & Luke's "
+          "wing, whose data are not public, benchmarks.md section 2): flutter speed and "
+          "frequency against e_T (tip_store.offset, chords aft of the elastic axis) at R = 0 "
+          "and R = 100 (t/c = 0.1, n = 7, no warping, max_speed "
+          f"{DEFAULT_MAX_SPEED:g} m/s), and the R = 100 change.",
+          ["e_T", "V_F R = 0 (m/s)", "f_F R = 0 (Hz)", "V_F R = 100 (m/s)", "f_F R = 100 (Hz)",
+           "V_F change", "f_F change"], rows)
 
 
 def main() -> int:
@@ -409,7 +370,7 @@ def main() -> int:
                             wingstore.goland_case(shear_ratio=100.0, warping=True),
                             ("R = 0, n = 7", _kirchhoff_reference())),
         goland_flutter_table, theodorsen_table, strip_theory_table, thickness_table,
-        damping_table, divergence_table, timeout_note,
+        damping_table, divergence_table, tip_weight_table,
     ]
     for step in steps:
         step()

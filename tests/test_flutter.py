@@ -223,3 +223,13 @@ def test_cli_vg_rejects_bad_speeds(speeds, tmp_path):
 def test_max_speed_is_checked():
     with pytest.raises(wingstore.CaseError, match="max_speed"):
         wingstore.flutter(goland_dict(), max_speed=math.inf)
+
+
+def test_hump_between_two_stable_samples_is_detected():
+    """The step control's parabola test: g = 0.1 - (V - 1.5)^2 sampled at V = 0, 1, 2 is
+    negative at every sample but positive at its vertex V = 1.5; shifted down it is not."""
+    from wingstore.flutter_solver import _hidden_crossing
+
+    for shift, hidden in ((0.0, True), (-0.2, False)):
+        g = [np.array([0.1 + shift - (v - 1.5) ** 2]) for v in (0.0, 1.0, 2.0)]
+        assert _hidden_crossing([0.0, 1.0], g[:2], 2.0, g[2]) is hidden

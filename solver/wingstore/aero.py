@@ -158,4 +158,6 @@ class UnsteadyAero:
     def matrix(self, omega: np.ndarray, speed: float) -> np.ndarray:
         """Generalised aerodynamic force matrices Q (len(omega), r, r): forces = Q x."""
         coef = self.coefficients(omega, speed)
-        return np.einsum("wfq,fqij->wij", coef, self._blocks)
+        r = self._blocks.shape[-1]
+        flat = self._blocks.reshape(12, r * r)
+        return (coef.reshape(-1, 12) @ flat).reshape(-1, r, r)

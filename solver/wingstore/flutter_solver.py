@@ -271,15 +271,17 @@ def _hidden_crossing(speeds: list[float], g_hist: list[np.ndarray], v: float,
                      g: np.ndarray) -> bool:
     """True if a parabola through the last three dampings crosses zero between the last two
     speeds while both ends have the same sign (a hump inside the step)."""
-    x = np.array([speeds[0], speeds[1], v])
-    coef = np.polyfit(x, np.stack([g_hist[0], g_hist[1], g]), 2)  # (3, modes)
-    curved = np.abs(coef[0]) > 0.0
-    a2 = np.where(curved, coef[0], 1.0)
-    vertex = -coef[1] / (2 * a2)
-    peak = coef[2] - coef[1] ** 2 / (4 * a2)
-    inside = curved & (vertex > x[1]) & (vertex < x[2])
-    same = np.sign(g_hist[1]) == np.sign(g)
-    return bool(np.any(inside & same & (np.sign(peak) != np.sign(g))))
+    (x0, x1), (y0, y1), x2, y2 = speeds, g_hist, v, g
+    # Newton's divided differences: y = y1 + d1 (x - x1) + a2 (x - x1)(x - x2)
+    d1 = (y2 - y1) / (x2 - x1)
+    a2 = (d1 - (y1 - y0) / (x1 - x0)) / (x2 - x0)
+    curved = a2 != 0.0
+    a2 = np.where(curved, a2, 1.0)
+    vertex = 0.5 * (x1 + x2) - d1 / (2.0 * a2)
+    peak = y1 + d1 * (vertex - x1) + a2 * (vertex - x1) * (vertex - x2)
+    inside = curved & (vertex > x1) & (vertex < x2)
+    same = np.sign(y1) == np.sign(y2)
+    return bool(np.any(inside & same & (np.sign(peak) != np.sign(y2))))
 
 
 def _coincident(p: np.ndarray, vec: np.ndarray) -> np.ndarray:
