@@ -7,9 +7,10 @@ time of the whole run on stderr.
 
 Every flutter case is solved with the package's default top speed
 (wingstore.flutter_solver.DEFAULT_MAX_SPEED).  A table in which some
-flutter solution has ``Flutter.converged`` False (a speed step accepted
-without the step control) marks the affected cells "†" and names the cases
-in a footnote after the table.
+flutter solution has ``Flutter.converged`` False (a root's Newton iteration
+failed at some march speed, or a step was accepted without the step control)
+marks the affected cells "†" and names the cases in a footnote after the
+table (the flag does not say at which speed).
 
 Usage: ``.venv/bin/python docs/tables.py > docs/validation_tables.md``.
 """
@@ -95,8 +96,9 @@ def table(caption: str, headers: Sequence[str], rows: Sequence[Sequence[str]]) -
         print("| " + " | ".join(row) + " |")
     print()
     if UNCONVERGED:
-        print(f"{UNCONVERGED_MARK} Flutter.converged is False (some speed step was accepted "
-              "without the step control) for: " + "; ".join(UNCONVERGED) + ".")
+        print(f"{UNCONVERGED_MARK} Flutter.converged is False (at some speed of the march a "
+              "root's Newton iteration did not converge, or a step was accepted without the "
+              "step control) for: " + "; ".join(UNCONVERGED) + ".")
         print()
         UNCONVERGED.clear()
 

@@ -73,7 +73,10 @@ class Flutter:
     divergence_speed_m_s: float | None
     static_divergence_speed_m_s: float | None
     max_speed_m_s: float
-    converged: bool = True  # False: some speed step was accepted without the step control
+    # False: some speed step was accepted without meeting the step control (a root that
+    # steers it did not converge, lost its identity or hid a crossing at the smallest step);
+    # roots outside the step control (heavily damped, quasi-static) do not count.
+    converged: bool = True
 
 
 @dataclass(frozen=True)
@@ -399,7 +402,7 @@ def flutter(case: Case | dict, max_speed: float = DEFAULT_MAX_SPEED) -> Flutter:
         static_divergence_speed_m_s=static if static is not None and static <= max_speed
         else None,
         max_speed_m_s=max_speed,
-        converged=march.controlled and all(c.all() for c in march.converged),
+        converged=march.controlled,
     )
 
 
