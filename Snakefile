@@ -1,0 +1,17 @@
+# wingstore pipeline: studies -> chunks -> gathered NetCDF (results/<study>.nc).
+# Work in progress (issue 4): figures, Table 1 and the report are not yet rules.
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+configfile: "config/ci.yaml"
+validate(config, "config/schema.yaml")
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/solve.smk"
+include: "workflow/rules/gather.smk"
+
+
+rule all:
+    input:
+        expand("results/{study}.nc", study=list(config["studies"])),

@@ -1,0 +1,27 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: wingstore pipeline configuration (each study is checked again, point by point, by wingstore.study.Study)
+type: object
+properties:
+  chunk_size:
+    type: integer
+    minimum: 1
+    default: 50
+    description: sweep points per solve job
+  studies:
+    type: object
+    description: study name -> {analysis, base, axes, options}
+    additionalProperties:
+      type: object
+      properties:
+        analysis:
+          enum: [modes, static, divergence, flutter]
+        base:
+          type: object
+        axes:
+          type: object
+        options:
+          type: object
+      required: [analysis, base]
+      additionalProperties: false
+required: [studies]
+additionalProperties: false

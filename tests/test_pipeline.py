@@ -1,0 +1,66 @@
+"""The Snakemake DAG (work in progress, issue 4): config/ci.yaml through solve and gather.
+
+The gathered datasets must equal the same studies run directly through
+wingstore.study (the DAG only splits the points into chunks), and a second run must
+do nothing.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xarray as xr
+import yaml
+
+from wingstore.study import Study, gather
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+
+
+def run_snakemake(where: Path, *args: str) -> subprocess.CompletedProcess:
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+    return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "all", *args], cwd=where,
+                          env=env, capture_output=True, text=True, timeout=600)
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory) -> Path:
+    where = tmp_path_factory.mktemp("pipeline")
+    for item in ("Snakefile", "config", "workflow"):
+        (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item, where / item)
+    done = run_snakemake(where)
+    assert done.returncode == 0, done.stderr
+    return where
+
+
+def test_gathered_datasets_equal_direct_study_runs(workdir):
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    for name, cfg in config["studies"].items():
+        study = Study.from_config(name, cfg)
+        with xr.open_dataset(workdir / "results" / f"{name}.nc") as got:
+            xr.testing.assert_allclose(got.load(), gather(study, [study.run()]),
+                                       rtol=1e-12, atol=0)
+
+
+def test_second_run_does_nothing(workdir):
+    dry = subprocess.run([str(SNAKEMAKE), "-n", "all"], cwd=workdir, capture_output=True,
+                         text=True, timeout=120)
+    assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr
+
+
+def test_bad_study_stops_before_any_job(tmp_path):
+    for item in ("Snakefile", "config", "workflow"):
+        (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item, tmp_path / item)
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    config["studies"]["ci_divergence_sweep"]["axes"]["wing.sweep"] = [0.0, 95.0]
+    (tmp_path / "config" / "ci.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    done = run_snakemake(tmp_path)
+    assert done.returncode != 0
+    assert "studies.ci_divergence_sweep at wing.sweep = 95.0" in done.stderr
+    assert not (tmp_path / "results").exists()
