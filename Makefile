@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: test lint figures bench clean
+.PHONY: test lint figures results bench clean
 
 $(STAMP): pyproject.toml constraints.txt
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 11) and "Python >= 3.11 is required")'
@@ -21,7 +21,12 @@ test: lint
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest
 
 figures: $(STAMP)
-	@echo "make figures: not yet available (the pipeline issue adds the Snakemake DAG)"
+	@echo "make figures: not yet available (the plot, table and report rules of the pipeline"
+	@echo "issue are still to come); 'make results' runs the studies of config/config.yaml."
+
+# The studies of every figure, gathered into results/<study>.nc (no plots yet).
+results: $(STAMP)
+	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores all --configfile config/config.yaml
 
 # One BLAS thread: numpy's and scipy's OpenBLAS copies slow each other down on small matrices.
 bench: $(STAMP)

@@ -64,3 +64,10 @@ def test_bad_study_stops_before_any_job(tmp_path):
     assert done.returncode != 0
     assert "studies.ci_divergence_sweep at wing.sweep = 95.0" in done.stderr
     assert not (tmp_path / "results").exists()
+
+
+def test_every_study_of_the_paper_config_is_valid():
+    """config/config.yaml (the full pipeline) passes the same checks before any job."""
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    studies = [Study.from_config(name, cfg) for name, cfg in config["studies"].items()]
+    assert all(s.size > 0 for s in studies)
