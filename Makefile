@@ -26,7 +26,7 @@ figures: $(STAMP)
 
 # The studies of every figure, gathered into results/<study>.nc (no plots yet).
 results: $(STAMP)
-	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores all --configfile config/config.yaml
+	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores all
 
 # One BLAS thread: numpy's and scipy's OpenBLAS copies slow each other down on small matrices.
 bench: $(STAMP)

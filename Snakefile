@@ -4,7 +4,12 @@ from snakemake.utils import min_version, validate
 
 min_version("9.0")
 
-configfile: "config/ci.yaml"
+# config/config.yaml unless a --configfile is given (CI: config/ci.yaml); never both merged.
+if not config:
+
+    configfile: "config/config.yaml"
+
+
 validate(config, "config/schema.yaml")
 
 include: "workflow/rules/common.smk"

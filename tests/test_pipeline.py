@@ -25,7 +25,8 @@ SNAKEMAKE = Path(sys.executable).with_name("snakemake")
 
 def run_snakemake(where: Path, *args: str) -> subprocess.CompletedProcess:
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-    return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "all", *args], cwd=where,
+    return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "--configfile=config/ci.yaml",
+                           "all", *args], cwd=where,
                           env=env, capture_output=True, text=True, timeout=600)
 
 
@@ -49,9 +50,11 @@ def test_gathered_datasets_equal_direct_study_runs(workdir):
 
 
 def test_second_run_does_nothing(workdir):
-    dry = subprocess.run([str(SNAKEMAKE), "-n", "all"], cwd=workdir, capture_output=True,
-                         text=True, timeout=120)
+    dry = subprocess.run([str(SNAKEMAKE), "-n", "--configfile=config/ci.yaml", "all"],
+                         cwd=workdir, capture_output=True, text=True, timeout=120)
     assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr
+    assert sorted(p.name for p in (workdir / "results").glob("*.nc")) == [
+        "ci_divergence_sweep.nc", "ci_flutter_store_map.nc"]
 
 
 def test_bad_study_stops_before_any_job(tmp_path):
@@ -67,7 +70,14 @@ def test_bad_study_stops_before_any_job(tmp_path):
 
 
 def test_every_study_of_the_paper_config_is_valid():
-    """config/config.yaml (the full pipeline) passes the same checks before any job."""
+    """config/config.yaml (the full pipeline) passes the same checks before any job, and is
+    what the Snakefile reads by default."""
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     studies = [Study.from_config(name, cfg) for name, cfg in config["studies"].items()]
     assert all(s.size > 0 for s in studies)
+    dry = subprocess.run([str(SNAKEMAKE), "-n", "all"], cwd=ROOT, capture_output=True,
+                         text=True, timeout=120)
+    assert dry.returncode == 0, dry.stderr
+    for name in config["studies"]:
+        assert f"results/{name}.nc" in dry.stdout
+    assert "ci_flutter_store_map" not in dry.stdout
