@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: test lint figures results bench clean
+.PHONY: test lint figures bench clean
 
 $(STAMP): pyproject.toml constraints.txt
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 11) and "Python >= 3.11 is required")'
@@ -20,12 +20,8 @@ lint: $(STAMP)
 test: lint
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest
 
+# The whole pipeline (config/config.yaml): studies -> results/, figures -> reports/figures/.
 figures: $(STAMP)
-	@echo "make figures: not yet available (the plot, table and report rules of the pipeline"
-	@echo "issue are still to come); 'make results' runs the studies of config/config.yaml."
-
-# The studies of every figure, gathered into results/<study>.nc (no plots yet).
-results: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores all
 
 # One BLAS thread: numpy's and scipy's OpenBLAS copies slow each other down on small matrices.

@@ -1,5 +1,5 @@
 # wingstore pipeline: studies -> chunks -> gathered NetCDF (results/<study>.nc).
-# Work in progress (issue 4): figures, Table 1 and the report are not yet rules.
+# Work in progress (issue 4): Fig. 9, Table 1 and the report are not yet rules.
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -15,8 +15,11 @@ validate(config, "config/schema.yaml")
 include: "workflow/rules/common.smk"
 include: "workflow/rules/solve.smk"
 include: "workflow/rules/gather.smk"
+include: "workflow/rules/plot.smk"
 
 
 rule all:
     input:
         expand("results/{study}.nc", study=list(config["studies"])),
+        expand("reports/figures/{figure}.{ext}", figure=list(config["figures"]),
+               ext=["png", "pdf"]),

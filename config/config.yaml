@@ -125,3 +125,31 @@ studies:
       stores[0].position: {start: 0.0, stop: 1.0, num: 21}
       stores[0].mass_ratio: [0.1, 0.3, 0.7]
       wing.shear_ratio: [0, 100]
+
+# Figures: the studies each reads are fixed in wingstore.figures.FIGURES; the captions
+# are here, beside the choices they state.
+figures:
+  fig02:
+    caption: "Normal divergence pressure vs sweep for several R. Goland wing (AR 6.67) and a STAND-IN for Goland & Luke's AR 6.16 tip-weight wing (Goland wing, semispan 5.633 m; the real wing's data are not public). Equivalent plate t/c = 0.10."
+  fig03:
+    caption: "theta_eff/theta_0 along the span, R = 100, q_n = 0.7 (q_n)_div, for several sweeps and tip-store masses mu_T. STAND-IN AR 6.16 wing; tip store K = 0.1 c on the elastic axis; theta_0 = 1 deg, store weights on (g = 9.80665)."
+  fig04:
+    caption: "theta_eff/theta_0 along the span, R = 100, q_n = 0.7 (q_n)_div, for several sweeps and tip-store c.g. offsets xi_T (mu_T = 0.5, K = 0.1 c). STAND-IN AR 6.16 wing; theta_0 = 1 deg, store weights on."
+  fig05:
+    caption: "theta_eff/theta_0 along the span, R = 100, q_n = 0.7 (q_n)_div, for several sweeps and wing-store positions eta_w (mu_w = 0.5, store c.g. on the elastic axis, K = 0.1 c). STAND-IN AR 6.16 wing; theta_0 = 1 deg, store weights on."
+  fig06:
+    caption: "1st/2nd bending and torsion frequencies vs R, Goland wing, clean and with a mid-span store (mu_w = 0.5, c.g. 0.3 c aft, K = 0.1 c: chosen). Modes named by strain-energy share. Equivalent plate t/c = 0.10."
+  fig07:
+    caption: "The four frequencies vs store mass mu_w for three store positions, Goland wing, R = 100; store c.g. 0.3 c aft, K = 0.1 c (chosen)."
+  fig08:
+    caption: "1st/2nd bending frequencies vs wing-store position eta_w for several tip-store masses mu_T; Goland wing, R = 100, mu_w = 0.5 (c.g. 0.3 c aft, K = 0.1 c; tip store on the axis, K = 0.1 c: chosen)."
+  fig10:
+    caption: "Flutter speed vs tip-weight c.g. offset, R -> 0 and R = 100, warping restraint on. STAND-IN for the AR 6.16 tip-weight wing (Goland wing, semispan 5.633 m, tip store 0.2 wing masses, K = 0.1 c). The paper plots lambda_F = V_F/(b w_alpha)."
+  fig11:
+    caption: "Flutter speed vs sweep, Goland wing, clean and with a 0.7 store at mid-span (c.g. 0.3 c aft, K = 0.1 c: chosen), R -> 0 and R = 100; dashed: divergence speed of the dynamic system. Theodorsen strip theory (BAH swept variant), exact C(k)."
+  fig12:
+    caption: "Flutter frequency vs sweep, as Fig. 11."
+  fig13:
+    caption: "Flutter speed vs wing-store position, unswept Goland wing, several store masses (c.g. 0.3 c aft, K = 0.1 c: chosen), R -> 0 and R = 100."
+  fig14:
+    caption: "Flutter frequency vs wing-store position, as Fig. 13."

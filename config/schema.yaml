@@ -23,5 +23,16 @@ properties:
           type: object
       required: [analysis, base]
       additionalProperties: false
+  figures:
+    type: object
+    description: figure id (a key of wingstore.figures.FIGURES) -> {caption}
+    additionalProperties:
+      type: object
+      properties:
+        caption:
+          type: string
+      required: [caption]
+      additionalProperties: false
+    default: {}
 required: [studies]
 additionalProperties: false

@@ -1,4 +1,4 @@
-"""The Snakemake DAG (work in progress, issue 4): config/ci.yaml through solve and gather.
+"""The Snakemake DAG (work in progress, issue 4): config/ci.yaml through solve, gather, plot.
 
 The gathered datasets must equal the same studies run directly through
 wingstore.study (the DAG only splits the points into chunks), and a second run must
@@ -53,19 +53,28 @@ def test_second_run_does_nothing(workdir):
     dry = subprocess.run([str(SNAKEMAKE), "-n", "--configfile=config/ci.yaml", "all"],
                          cwd=workdir, capture_output=True, text=True, timeout=120)
     assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr
-    assert sorted(p.name for p in (workdir / "results").glob("*.nc")) == [
-        "ci_divergence_sweep.nc", "ci_flutter_store_map.nc"]
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    assert sorted(p.stem for p in (workdir / "results").glob("*.nc")) == sorted(
+        config["studies"])
+
+
+def test_every_configured_figure_is_drawn(workdir):
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    for figure in config["figures"]:
+        png = (workdir / "reports" / "figures" / f"{figure}.png").read_bytes()
+        pdf = (workdir / "reports" / "figures" / f"{figure}.pdf").read_bytes()
+        assert png[:4] == b"\x89PNG" and pdf[:4] == b"%PDF"
 
 
 def test_bad_study_stops_before_any_job(tmp_path):
     for item in ("Snakefile", "config", "workflow"):
         (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item, tmp_path / item)
     config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
-    config["studies"]["ci_divergence_sweep"]["axes"]["wing.sweep"] = [0.0, 95.0]
+    config["studies"]["fig02_goland"]["axes"]["wing.sweep"] = [0.0, 95.0]
     (tmp_path / "config" / "ci.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
     done = run_snakemake(tmp_path)
     assert done.returncode != 0
-    assert "studies.ci_divergence_sweep at wing.sweep = 95.0" in done.stderr
+    assert "studies.fig02_goland at wing.sweep = 95.0" in done.stderr
     assert not (tmp_path / "results").exists()
 
 
@@ -80,4 +89,4 @@ def test_every_study_of_the_paper_config_is_valid():
     assert dry.returncode == 0, dry.stderr
     for name in config["studies"]:
         assert f"results/{name}.nc" in dry.stdout
-    assert "ci_flutter_store_map" not in dry.stdout
+    assert "chunk-0000" in dry.stdout

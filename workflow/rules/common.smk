@@ -3,12 +3,20 @@
 import sys
 
 from wingstore.case import CaseError
+from wingstore.figures import FIGURES
 from wingstore.study import Study
 
 try:
     STUDIES = {name: Study.from_config(name, cfg) for name, cfg in config["studies"].items()}
 except CaseError as exc:
     sys.exit(f"wingstore: error: {exc}")
+for _figure in config["figures"]:
+    if _figure not in FIGURES:
+        sys.exit(f"wingstore: error: figures.{_figure}: unknown figure; allowed: "
+                 f"{', '.join(FIGURES)}")
+    for _study in FIGURES[_figure][0]:
+        if _study not in STUDIES:
+            sys.exit(f"wingstore: error: figures.{_figure}: needs the study {_study}")
 
 
 def chunk_count(study):
@@ -19,3 +27,8 @@ def chunk_files(wildcards):
     """Named input function: every chunk of a study."""
     return expand("results/{study}/chunk-{chunk:04d}.nc", study=wildcards.study,
                   chunk=range(chunk_count(wildcards.study)))
+
+
+def figure_studies(wildcards):
+    """Named input function: the gathered studies a figure reads."""
+    return {study: f"results/{study}.nc" for study in FIGURES[wildcards.figure][0]}

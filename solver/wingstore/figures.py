@@ -1,0 +1,144 @@
+"""The paper's figures, drawn from gathered study datasets (see config/config.yaml).
+
+Each figure function takes ``{study name: Dataset}`` and returns a matplotlib
+Figure; :func:`save` writes PNG and PDF with fixed metadata so that the files
+are reproducible byte for byte.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import xarray as xr
+
+__all__ = ["FIGURES", "render", "save"]
+
+Datasets = Mapping[str, xr.Dataset]
+
+
+def _label(dim: str, value: float) -> str:
+    short = {"wing.sweep": "Λ", "wing.shear_ratio": "R", "tip_store.mass_ratio": "μ_T",
+             "tip_store.offset": "ξ_T", "stores[0].position": "η_w",
+             "stores[0].mass_ratio": "μ_w"}.get(dim, dim)
+    if dim == "wing.shear_ratio" and value == 0:
+        return "R → 0"
+    return f"{short} = {value:g}" + ("°" if dim == "wing.sweep" else "")
+
+
+def _curves(ax, da: xr.DataArray, x: str, style: dict[str, float] | None = None,
+            prefix: str = "", **plot) -> None:
+    """One line of ``da`` against ``x`` for every combination of its other dimensions."""
+    others = [d for d in da.dims if d != x]
+    for combo in itertools.product(*(da[d].values for d in others)):
+        sel = dict(zip(others, combo, strict=True))
+        label = ", ".join(_label(d, v) for d, v in sel.items())
+        ax.plot(da[x].values, da.sel(sel).values, label=prefix + label, **plot)
+
+
+def _mode_frequency(ds: xr.Dataset, label: str) -> xr.DataArray:
+    """Frequency of the mode named ``label`` ("1st bending", ...) at every point."""
+    hit = ds["mode_label"] == label
+    return ds["frequency"].where(hit).max("mode")
+
+
+def fig02(data: Datasets) -> plt.Figure:
+    fig, ax = plt.subplots()
+    for name, tag in (("fig02_goland", "AR 6.67 "), ("fig02_tip_weight_stand_in",
+                                                      "AR 6.16 stand-in ")):
+        _curves(ax, data[name]["divergence_pressure"] / 1e5, "wing.sweep", prefix=tag)
+    ax.set(xlabel="sweep angle Λ [deg]", ylabel="(q_n)_div [10^5 N/m^2]", ylim=(0, 2.5))
+    return fig
+
+
+def _static(study: str) -> Callable[[Datasets], plt.Figure]:
+    def draw(data: Datasets) -> plt.Figure:
+        fig, ax = plt.subplots()
+        _curves(ax, data[study]["theta_eff_ratio"], "eta")
+        ax.set(xlabel="dimensionless wing span η", ylabel="θ_eff / θ_0")
+        return fig
+    return draw
+
+
+def _frequencies(study: str, x: str, labels: tuple[str, ...], xlabel: str
+                 ) -> Callable[[Datasets], plt.Figure]:
+    def draw(data: Datasets) -> plt.Figure:
+        fig, ax = plt.subplots()
+        for label in labels:
+            _curves(ax, _mode_frequency(data[study], label), x, prefix=f"{label}: ")
+        ax.set(xlabel=xlabel, ylabel="frequency f [Hz]")
+        return fig
+    return draw
+
+
+def _flutter(study: str, x: str, var: str, xlabel: str, ylabel: str,
+             divergence: bool = False) -> Callable[[Datasets], plt.Figure]:
+    def draw(data: Datasets) -> plt.Figure:
+        ds = data[study]
+        fig, ax = plt.subplots()
+        _curves(ax, ds[var], x)
+        if divergence:  # stores do not change it: one curve per R
+            div = ds["divergence_speed"].isel({d: 0 for d in ds["divergence_speed"].dims
+                                               if d not in (x, "wing.shear_ratio")})
+            _curves(ax, div, x, prefix="divergence, ", linestyle="--", color="black")
+        ax.set(xlabel=xlabel, ylabel=ylabel)
+        return fig
+    return draw
+
+
+BENDING = ("1st bending", "2nd bending")
+FOUR = ("1st bending", "2nd bending", "1st torsion", "2nd torsion")
+
+#: Figure id -> (studies it reads, function drawing it).
+FIGURES: dict[str, tuple[tuple[str, ...], Callable[[Datasets], plt.Figure]]] = {
+    "fig02": (("fig02_goland", "fig02_tip_weight_stand_in"), fig02),
+    "fig03": (("fig03_tip_store_mass",), _static("fig03_tip_store_mass")),
+    "fig04": (("fig04_tip_store_offset",), _static("fig04_tip_store_offset")),
+    "fig05": (("fig05_wing_store_position",), _static("fig05_wing_store_position")),
+    "fig06": (("fig06_shear_flexibility",), _frequencies(
+        "fig06_shear_flexibility", "wing.shear_ratio", FOUR, "R = E / G'")),
+    "fig07": (("fig07_store_mass",), _frequencies(
+        "fig07_store_mass", "stores[0].mass_ratio", FOUR, "store mass ratio μ_w")),
+    "fig08": (("fig08_tip_mass_and_store_position",), _frequencies(
+        "fig08_tip_mass_and_store_position", "stores[0].position", BENDING,
+        "wing store position η_w")),
+    "fig10": (("fig10_tip_weight_offset",), _flutter(
+        "fig10_tip_weight_offset", "tip_store.offset", "flutter_speed",
+        "tip-weight c.g. offset e_T = ξ_T", "V_F [m/s]")),
+    "fig11": (("fig11_12_sweep",), _flutter("fig11_12_sweep", "wing.sweep", "flutter_speed",
+                                            "sweep angle Λ [deg]", "V_F [m/s]",
+                                            divergence=True)),
+    "fig12": (("fig11_12_sweep",), _flutter("fig11_12_sweep", "wing.sweep", "flutter_frequency",
+                                            "sweep angle Λ [deg]", "f_F [Hz]")),
+    "fig13": (("fig13_14_store_position",), _flutter(
+        "fig13_14_store_position", "stores[0].position", "flutter_speed",
+        "wing store position η_w", "V_F [m/s]")),
+    "fig14": (("fig13_14_store_position",), _flutter(
+        "fig13_14_store_position", "stores[0].position", "flutter_frequency",
+        "wing store position η_w", "f_F [Hz]")),
+}
+
+
+def render(figure: str, data: Datasets, caption: str) -> plt.Figure:
+    """Draw ``figure`` (a key of FIGURES) with its caption under the axes."""
+    fig = FIGURES[figure][1](data)
+    ax = fig.axes[0]
+    ax.grid(True, linewidth=0.3)
+    ax.legend(fontsize="x-small", loc="best")
+    fig.set_size_inches(6.4, 5.6)
+    fig.text(0.02, 0.01, caption, fontsize="x-small", wrap=True, va="bottom")
+    fig.subplots_adjust(bottom=0.3)
+    return fig
+
+
+def save(fig: plt.Figure, stem: str | Path) -> None:
+    """PNG and PDF with fixed metadata (no dates, no version strings): reproducible files."""
+    fig.savefig(f"{stem}.png", dpi=120, metadata={"Software": None})
+    fig.savefig(f"{stem}.pdf", metadata={"Creator": None, "Producer": None,
+                                         "CreationDate": None})
+    plt.close(fig)
