@@ -12,6 +12,13 @@ if not config:
 
 validate(config, "config/schema.yaml")
 
+# A study name never holds a "/", so results/<study>.nc and its chunks cannot be confused.
+wildcard_constraints:
+    study="[^/]+",
+    chunk="[0-9]+",
+    figure="[^/]+",
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/solve.smk"
 include: "workflow/rules/gather.smk"

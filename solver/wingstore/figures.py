@@ -17,6 +17,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import xarray as xr
 
+from .study import STATUS
+
 __all__ = ["FIGURES", "render", "save"]
 
 Datasets = Mapping[str, xr.Dataset]
@@ -81,7 +83,8 @@ def _flutter(study: str, x: str, var: str, xlabel: str, ylabel: str,
     def draw(data: Datasets) -> plt.Figure:
         ds = data[study]
         fig, ax = plt.subplots()
-        _curves(ax, ds[var], x)
+        # flutter is drawn where it is the critical instability, as in the paper's Fig. 11
+        _curves(ax, ds[var].where(ds["status"] != STATUS["diverged_first"]), x)
         if divergence:  # stores do not change it: one curve per R
             div = ds["divergence_speed"].isel({d: 0 for d in ds["divergence_speed"].dims
                                                if d not in (x, "wing.shear_ratio")})
