@@ -30,11 +30,16 @@ def run_snakemake(where: Path, *args: str) -> subprocess.CompletedProcess:
                           env=env, capture_output=True, text=True, timeout=600)
 
 
+def copy_workflow(where: Path) -> None:
+    """The pipeline's files, without any results of the working tree."""
+    for item in ("Snakefile", "config", "workflow"):
+        (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item, where / item)
+
+
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory) -> Path:
     where = tmp_path_factory.mktemp("pipeline")
-    for item in ("Snakefile", "config", "workflow"):
-        (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item, where / item)
+    copy_workflow(where)
     done = run_snakemake(where)
     assert done.returncode == 0, done.stderr
     return where
@@ -67,8 +72,7 @@ def test_every_configured_figure_is_drawn(workdir):
 
 
 def test_bad_study_stops_before_any_job(tmp_path):
-    for item in ("Snakefile", "config", "workflow"):
-        (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item, tmp_path / item)
+    copy_workflow(tmp_path)
     config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
     config["studies"]["fig02_goland"]["axes"]["wing.sweep"] = [0.0, 95.0]
     (tmp_path / "config" / "ci.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
@@ -78,13 +82,14 @@ def test_bad_study_stops_before_any_job(tmp_path):
     assert not (tmp_path / "results").exists()
 
 
-def test_every_study_of_the_paper_config_is_valid():
+def test_every_study_of_the_paper_config_is_valid(tmp_path):
     """config/config.yaml (the full pipeline) passes the same checks before any job, and is
     what the Snakefile reads by default."""
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     studies = [Study.from_config(name, cfg) for name, cfg in config["studies"].items()]
     assert all(s.size > 0 for s in studies)
-    dry = subprocess.run([str(SNAKEMAKE), "-n", "all"], cwd=ROOT, capture_output=True,
+    copy_workflow(tmp_path)
+    dry = subprocess.run([str(SNAKEMAKE), "-n", "all"], cwd=tmp_path, capture_output=True,
                          text=True, timeout=120)
     assert dry.returncode == 0, dry.stderr
     for name in config["studies"]:
