@@ -97,6 +97,16 @@ studies:
     axes:
       stores[0].position: {start: 0.0, stop: 1.0, num: 21}
       tip_store.mass_ratio: [0.0, 0.1, 0.3, 1.0]
+  fig09_vg_tip_weight:
+    analysis: vg
+    base:
+      wing: {semispan: 5.633, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
+             mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
+             torsion_stiffness: 0.987e+6, warping: true}
+      tip_store: {mass_ratio: 0.2, offset: 0.0, gyration: 0.1}
+    axes:
+      wing.shear_ratio: [0, 100]
+    options: {speeds: {start: 5, stop: 400, num: 80}, roots: 4}
   fig10_tip_weight_offset:
     analysis: flutter
     base:
@@ -143,6 +153,8 @@ figures:
     caption: "The four frequencies vs store mass mu_w for three store positions, Goland wing, R = 100; store c.g. 0.3 c aft, K = 0.1 c (chosen)."
   fig08:
     caption: "1st/2nd bending frequencies vs wing-store position eta_w for several tip-store masses mu_T; Goland wing, R = 100, mu_w = 0.5 (c.g. 0.3 c aft, K = 0.1 c; tip store on the axis, K = 0.1 c: chosen)."
+  fig09:
+    caption: "Frequency and damping of the four lowest p-k roots vs flight speed, R -> 0 (solid) and R = 100 (dashed), warping restraint on, e_T = 0 (case I). STAND-IN for the AR 6.16 tip-weight wing (Goland wing, semispan 5.633 m, tip store 0.2 wing masses on the elastic axis, K = 0.1 c). The paper plots against lambda = V/(b w_alpha)."
   fig10:
     caption: "Flutter speed vs tip-weight c.g. offset, R -> 0 and R = 100, warping restraint on. STAND-IN for the AR 6.16 tip-weight wing (Goland wing, semispan 5.633 m, tip store 0.2 wing masses, K = 0.1 c). The paper plots lambda_F = V_F/(b w_alpha)."
   fig11:

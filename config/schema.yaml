@@ -14,7 +14,7 @@ properties:
       type: object
       properties:
         analysis:
-          enum: [modes, static, divergence, flutter]
+          enum: [modes, static, divergence, flutter, vg]
         base:
           type: object
         axes:

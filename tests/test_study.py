@@ -88,3 +88,17 @@ def test_chunks_must_cover_every_point():
                                     "axes": {"wing.sweep": [-20.0, 0.0, 10.0]}})
     with pytest.raises(wingstore.CaseError, match="cover every point"):
         gather(study, [study.run(0, 2)])
+
+
+def test_vg_study_matches_direct_call():
+    speeds = {"start": 20.0, "stop": 200.0, "num": 10}
+    study = Study.from_config("v", {"analysis": "vg", "base": goland_dict(),
+                                    "axes": {"wing.shear_ratio": [0.0]},
+                                    "options": {"speeds": speeds, "roots": 3}})
+    ds = gather(study, [study.run()])
+    direct = wingstore.vg(goland_dict(), np.linspace(20.0, 200.0, 10))
+    np.testing.assert_array_equal(ds["damping"].isel({"wing.shear_ratio": 0}),
+                                  direct.damping[:, :3])
+    assert ds["speed"].attrs["units"] == "m s-1"
+    assert list(ds["root_label"].isel({"wing.shear_ratio": 0}).values) == list(
+        direct.labels[:3])

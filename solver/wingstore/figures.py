@@ -94,6 +94,22 @@ def _flutter(study: str, x: str, var: str, xlabel: str, ylabel: str,
     return draw
 
 
+def fig09(data: Datasets) -> plt.Figure:
+    ds = data["fig09_vg_tip_weight"]
+    fig, (ax_f, ax_g) = plt.subplots(2, 1, sharex=True)
+    for r in ds["wing.shear_ratio"].values:
+        one = ds.sel({"wing.shear_ratio": r})
+        style = "-" if r == 0 else "--"
+        for j in range(one.sizes["root"]):
+            label = f"{one['root_label'].values[j]}, {_label('wing.shear_ratio', r)}"
+            ax_f.plot(ds["speed"], one["frequency"].isel(root=j), style, label=label)
+            ax_g.plot(ds["speed"], one["damping"].isel(root=j), style)
+    ax_g.axhline(0.0, color="black", linewidth=0.8)
+    ax_f.set(ylabel="frequency f [Hz]")
+    ax_g.set(xlabel="flight speed V [m/s]", ylabel="damping g", ylim=(-1.0, 0.5))
+    return fig
+
+
 BENDING = ("1st bending", "2nd bending")
 FOUR = ("1st bending", "2nd bending", "1st torsion", "2nd torsion")
 
@@ -110,6 +126,7 @@ FIGURES: dict[str, tuple[tuple[str, ...], Callable[[Datasets], plt.Figure]]] = {
     "fig08": (("fig08_tip_mass_and_store_position",), _frequencies(
         "fig08_tip_mass_and_store_position", "stores[0].position", BENDING,
         "wing store position η_w")),
+    "fig09": (("fig09_vg_tip_weight",), fig09),
     "fig10": (("fig10_tip_weight_offset",), _flutter(
         "fig10_tip_weight_offset", "tip_store.offset", "flutter_speed",
         "tip-weight c.g. offset e_T = ξ_T", "V_F [m/s]")),

@@ -4,7 +4,7 @@ A study is declarative (the pipeline reads it from ``config/config.yaml``):
 
 .. code-block:: yaml
 
-    analysis: flutter               # modes | static | divergence | flutter
+    analysis: flutter               # modes | static | divergence | flutter | vg
     base: {wing: {...}, stores: [...]}
     axes:                           # any case key path; a list or {start, stop, num}
       wing.sweep: {start: -60, stop: 60, num: 25}
@@ -28,7 +28,7 @@ import xarray as xr
 
 from . import __version__
 from .case import Case, CaseError, load_case, set_path
-from .flutter_solver import DEFAULT_MAX_SPEED, flutter
+from .flutter_solver import DEFAULT_MAX_SPEED, flutter, vg
 from .static import RESPONSE_ETA, divergence, static_response
 from .vibration import modes
 
@@ -46,6 +46,7 @@ _OPTIONS: dict[str, dict[str, Any]] = {
     "divergence": {},
     "static": {"pressure_ratio": 0.7},
     "flutter": {"max_speed": DEFAULT_MAX_SPEED},
+    "vg": {"speeds": {"start": 5.0, "stop": 400.0, "num": 80}, "roots": 4},
 }
 #: Units and long names of the axes that have them (other axes: dimensionless).
 _AXIS_ATTRS = {
@@ -189,6 +190,14 @@ def _evaluate(analysis: str, case: Case, options: dict[str, Any]) -> dict[str, t
         r = static_response(case, pressure_ratio=options["pressure_ratio"])
         return {"theta_eff_ratio": (("eta",), r.theta_eff_ratio),
                 "status": ((), STATUS["converged"])}
+    if analysis == "vg":
+        data = vg(case, _axis_values("options.speeds", options["speeds"]))
+        keep = slice(0, options["roots"])
+        return {"frequency": (("speed", "root"), data.frequency_hz[:, keep]),
+                "damping": (("speed", "root"), data.damping[:, keep]),
+                "root_label": (("root",), np.array(data.labels[keep])),
+                "status": ((), STATUS["converged" if data.converged[:, keep].all()
+                                      else "not_converged"])}
     f = flutter(case, max_speed=options["max_speed"])
     nan = np.nan
     status = ("no_instability_below_max_speed" if f.flutter_speed_m_s is None
@@ -228,6 +237,12 @@ def _annotate(ds: xr.Dataset, study: Study) -> xr.Dataset:
     ds["status"].attrs.update(flag_values=np.array(list(STATUS.values()), dtype=np.int8),
                               flag_meanings=" ".join(STATUS), long_name="point status")
     ds["status"] = ds["status"].astype(np.int8)
+    if "speed" in ds.dims:
+        speeds = _axis_values("options.speeds", study.options["speeds"])
+        ds = ds.assign_coords(speed=("speed", speeds, {"units": "m s-1",
+                                                       "long_name": "flight speed V"}))
+        ds["damping"].attrs.update(units="1", long_name="damping g = 2 Re(p) / abs(p)")
+        ds["frequency"].attrs.update(long_name="frequency of the p-k root")
     if "eta" in ds.dims:
         ds = ds.assign_coords(eta=("eta", RESPONSE_ETA, {"units": "1",
                                                          "long_name": "span station x2/l"}))
