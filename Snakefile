@@ -1,5 +1,5 @@
 # wingstore pipeline: studies -> chunks -> gathered NetCDF (results/<study>.nc).
-# Work in progress (issue 4): Fig. 9, Table 1 and the report are not yet rules.
+# Work in progress (issue 4): the HTML report and the CI regression are not yet rules.
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -23,6 +23,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/solve.smk"
 include: "workflow/rules/gather.smk"
 include: "workflow/rules/plot.smk"
+include: "workflow/rules/table.smk"
 
 
 rule all:
@@ -30,3 +31,4 @@ rule all:
         expand("results/{study}.nc", study=list(config["studies"])),
         expand("reports/figures/{figure}.{ext}", figure=list(config["figures"]),
                ext=["png", "pdf"]),
+        "reports/table1.md",

@@ -285,6 +285,46 @@ studies:
       wing.shear_ratio:
       - 0
       - 100
+  table1_goland:
+    analysis: flutter
+    base:
+      wing:
+        semispan: 6.096
+        chord: 1.8288
+        elastic_axis: 0.33
+        mass_axis: 0.43
+        mass: 35.71
+        pitch_inertia: 8.64
+        bending_stiffness: 9770000.0
+        torsion_stiffness: 987000.0
+    axes:
+      solver.terms:
+      - 4
+      - 7
+  table1_stand_in:
+    analysis: flutter
+    base:
+      wing:
+        semispan: 5.633
+        chord: 1.8288
+        elastic_axis: 0.33
+        mass_axis: 0.43
+        mass: 35.71
+        pitch_inertia: 8.64
+        bending_stiffness: 9770000.0
+        torsion_stiffness: 987000.0
+        warping: true
+      tip_store:
+        mass_ratio: 0.2
+        offset: 0.0
+        gyration: 0.1
+    axes:
+      tip_store.offset:
+      - 0.0
+      - 0.1
+      solver.terms:
+      - 4
+      - 7
 figures:
   fig02:
     caption: Normal divergence pressure vs sweep for several R. Goland wing (AR 6.67) and a STAND-IN

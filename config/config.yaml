@@ -135,6 +135,21 @@ studies:
       stores[0].position: {start: 0.0, stop: 1.0, num: 21}
       stores[0].mass_ratio: [0.1, 0.3, 0.7]
       wing.shear_ratio: [0, 100]
+  table1_goland:
+    analysis: flutter
+    base: *goland
+    axes:
+      solver.terms: [4, 7]
+  table1_stand_in:
+    analysis: flutter
+    base:
+      wing: {semispan: 5.633, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
+             mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
+             torsion_stiffness: 0.987e+6, warping: true}
+      tip_store: {mass_ratio: 0.2, offset: 0.0, gyration: 0.1}
+    axes:
+      tip_store.offset: [0.0, 0.1]
+      solver.terms: [4, 7]
 
 # Figures: the studies each reads are fixed in wingstore.figures.FIGURES; the captions
 # are here, beside the choices they state.

@@ -71,6 +71,16 @@ def test_every_configured_figure_is_drawn(workdir):
         assert png[:4] == b"\x89PNG" and pdf[:4] == b"%PDF"
 
 
+def test_table1_sets_published_rows_beside_ours(workdir):
+    """Table 1: the published Goland rows (benchmarks.md) and this project's n = 7 row,
+    within 1 % of the exact 494 km/h; the tip-weight rows only beside a labelled stand-in."""
+    text = (workdir / "reports" / "table1.md").read_text()
+    assert "| Goland & Luke (1948), exact | 494.0 | 11.25 |" in text
+    ours = next(line for line in text.splitlines() if "this project**, n = 7" in line)
+    assert abs(float(ours.split("|")[2]) - 494.0) < 4.94
+    assert "**stand-in**" in text and "not public" in text
+
+
 def test_bad_study_stops_before_any_job(tmp_path):
     copy_workflow(tmp_path)
     config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
