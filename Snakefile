@@ -1,5 +1,5 @@
 # wingstore pipeline: studies -> chunks -> gathered NetCDF (results/<study>.nc).
-# Work in progress (issue 4): the HTML report and the CI regression are not yet rules.
+# Work in progress (issue 4): the CI figure regression against baselines is still to come.
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -24,6 +24,7 @@ include: "workflow/rules/solve.smk"
 include: "workflow/rules/gather.smk"
 include: "workflow/rules/plot.smk"
 include: "workflow/rules/table.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
@@ -32,3 +33,4 @@ rule all:
         expand("reports/figures/{figure}.{ext}", figure=list(config["figures"]),
                ext=["png", "pdf"]),
         "reports/table1.md",
+        "reports/index.html",

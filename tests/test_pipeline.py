@@ -105,3 +105,12 @@ def test_every_study_of_the_paper_config_is_valid(tmp_path):
     for name in config["studies"]:
         assert f"results/{name}.nc" in dry.stdout
     assert "chunk-0000" in dry.stdout
+
+
+def test_report_shows_every_figure_and_table1(workdir):
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    page = (workdir / "reports" / "index.html").read_text()
+    for figure in config["figures"]:
+        assert f"src='figures/{figure}.png'" in page
+        assert (workdir / "reports" / "figures" / f"{figure}.png").exists()
+    assert "<th>source</th>" in page and "Goland &amp; Luke (1948), exact" in page
