@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: test lint figures bench clean
+.PHONY: test lint figures baselines bench clean
 
 $(STAMP): pyproject.toml constraints.txt
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 11) and "Python >= 3.11 is required")'
@@ -23,6 +23,10 @@ test: lint
 # The whole pipeline (config/config.yaml): studies -> results/, figures -> reports/figures/.
 figures: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores all
+
+# Regenerate tests/baselines/ (CI regression data and figures) after a reviewed change.
+baselines: $(STAMP)
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m tests.make_baselines
 
 # One BLAS thread: numpy's and scipy's OpenBLAS copies slow each other down on small matrices.
 bench: $(STAMP)

@@ -114,3 +114,32 @@ def test_report_shows_every_figure_and_table1(workdir):
         assert f"src='figures/{figure}.png'" in page
         assert (workdir / "reports" / "figures" / f"{figure}.png").exists()
     assert "<th>source</th>" in page and "Goland &amp; Luke (1948), exact" in page
+
+
+#: Regression tolerances: datasets to 1e-7 relative (the solvers converge far tighter; this
+#: leaves room for BLAS differences), figures to an RMS of 2 grey levels (out of 255).
+DATA_RTOL = 1e-7
+IMAGE_RMS = 2.0
+BASELINES = ROOT / "tests" / "baselines"
+
+
+def test_gathered_datasets_match_baselines(workdir):
+    """CI data regression: every gathered dataset of config/ci.yaml against the committed
+    baseline (``make baselines`` regenerates them for a reviewed update)."""
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    for name in config["studies"]:
+        with xr.open_dataset(workdir / "results" / f"{name}.nc") as got, \
+                xr.open_dataset(BASELINES / f"{name}.nc") as want:
+            xr.testing.assert_allclose(got.load(), want.load(), rtol=DATA_RTOL, atol=0)
+
+
+def test_figures_match_baselines(workdir):
+    """CI figure regression with matplotlib's image comparison."""
+    from matplotlib.testing.compare import compare_images
+
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    for figure in config["figures"]:
+        result = compare_images(str(BASELINES / "figures" / f"{figure}.png"),
+                                str(workdir / "reports" / "figures" / f"{figure}.png"),
+                                tol=IMAGE_RMS)
+        assert result is None, result
