@@ -32,6 +32,7 @@ baselines: $(STAMP)
 bench: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python bench/bench_core.py
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python bench/bench_flutter.py
+	$(BIN)/python bench/bench_pipeline.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache .hypothesis

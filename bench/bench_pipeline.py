@@ -1,0 +1,68 @@
+"""Benchmark of the pipeline: `make figures` DAG from clean and as a no-op, and the DAG
+build (`snakemake -n`) of a 100 000-point study.  Prints a table; asserts nothing.
+
+Usage: ``.venv/bin/python bench/bench_pipeline.py [--points N]`` (after ``make test``
+has installed the environment).  Each row is one run (the DAG from clean takes about a
+minute, so it is not repeated).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+from timing import positive_int
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
+ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+
+
+def timed(args: list[str], where: Path) -> float:
+    start = time.perf_counter()
+    subprocess.run([SNAKEMAKE, *args], cwd=where, env=ENV, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - start
+
+
+def big_study(points: int) -> dict:
+    """A divergence study of ``points`` points over sweep x R (1000 R values per sweep)."""
+    with open(ROOT / "config" / "config.yaml") as f:
+        base = yaml.safe_load(f)["studies"]["fig02_goland"]["base"]
+    per_sweep = 1000
+    return {"chunk_size": 500, "figures": {}, "studies": {"big": {
+        "analysis": "divergence", "base": base,
+        "axes": {"wing.sweep": {"start": -50, "stop": 10, "num": max(points // per_sweep, 1)},
+                 "wing.shear_ratio": {"start": 0, "stop": 1000, "num": per_sweep}}}}}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--points", type=positive_int, default=100_000)
+    args = parser.parse_args(argv)
+    rows = []
+    with tempfile.TemporaryDirectory() as scratch:
+        where = Path(scratch)
+        for item in ("Snakefile", "config", "workflow"):
+            (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item,
+                                                                        where / item)
+        rows.append(("make figures DAG from clean", timed(["--cores", "all"], where), 60.0))
+        rows.append(("no-op rerun", timed(["--cores", "all"], where), 5.0))
+        (where / "big.yaml").write_text(yaml.safe_dump(big_study(args.points)))
+        rows.append((f"snakemake -n, {args.points} points",
+                     timed(["-n", "--configfile=big.yaml"], where), 15.0))
+    print(f"{'run':<34}  {'wall s':>8}  {'target s':>8}")
+    for name, seconds, target in rows:
+        print(f"{name:<34}  {seconds:>8.1f}  {target:>8.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
