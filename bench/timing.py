@@ -1,13 +1,13 @@
-"""Shared helpers of the benchmark scripts: timing loop and the --repeat option."""
+"""Shared helpers of the benchmark scripts: the timing loop, and the CLI's integer option."""
 
 from __future__ import annotations
 
-import argparse
 import time
 from collections.abc import Callable
 from typing import Any
 
 import wingstore
+from wingstore.cli import positive_int
 
 
 def time_analysis(raw: dict[str, Any], analysis: Callable[[wingstore.Case], object],
@@ -26,12 +26,4 @@ def time_analysis(raw: dict[str, Any], analysis: Callable[[wingstore.Case], obje
     return times
 
 
-def positive_int(text: str) -> int:
-    """argparse type: an integer >= 1."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer >= 1") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer >= 1")
-    return value
+__all__ = ["positive_int", "time_analysis"]

@@ -29,7 +29,8 @@ class _Parser(argparse.ArgumentParser):
                   if self.prog != "wingstore" else f"wingstore: error: {message}\n")
 
 
-def _positive_int(text: str) -> int:
+def positive_int(text: str) -> int:
+    """argparse type: an integer >= 1 (also used by the benchmark scripts)."""
     try:
         value = int(text)
     except ValueError:
@@ -61,7 +62,7 @@ def _parser() -> argparse.ArgumentParser:
         return p
 
     p = command("modes", "natural frequencies and mode shapes")
-    p.add_argument("--count", type=_positive_int, default=6, help="modes to print (default 6)")
+    p.add_argument("--count", type=positive_int, default=6, help="modes to print (default 6)")
     p = command("static", "static aeroelastic response theta_eff/theta_0 along the span")
     load = p.add_mutually_exclusive_group(required=True)
     load.add_argument("--pressure-ratio", type=_finite, help="q_n / (q_n)_div, in [0, 1)")
