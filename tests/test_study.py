@@ -6,6 +6,8 @@ analysis through two interfaces), and chunking must not change anything.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -102,3 +104,58 @@ def test_vg_study_matches_direct_call():
     assert ds["speed"].attrs["units"] == "m s-1"
     assert list(ds["root_label"].isel({"wing.shear_ratio": 0}).values) == list(
         direct.labels[:3])
+
+
+@pytest.mark.parametrize("analysis", ["modes", "divergence", "static", "flutter", "vg"])
+def test_a_failing_point_is_flagged_and_the_rest_finishes(analysis, monkeypatch, caplog):
+    """One point whose solver raises gets status ``failed``, NaN values and a logged
+    warning naming it; the other points are the direct results (issue 5)."""
+    solver = {"modes": "modes", "divergence": "divergence", "static": "static_response",
+              "flutter": "flutter", "vg": "vg"}[analysis]
+    real = getattr(wingstore.study, solver)
+
+    def fails_at_minus_20(case, *args, **kwargs):
+        if case.wing.sweep == -20.0:
+            raise np.linalg.LinAlgError("singular matrix")
+        return real(case, *args, **kwargs)
+
+    monkeypatch.setattr(wingstore.study, solver, fails_at_minus_20)
+    options = {"vg": {"speeds": {"start": 50, "stop": 150, "num": 3}, "roots": 2}}
+    cfg = {"analysis": analysis, "base": goland_dict(),
+           "axes": {"wing.sweep": [-20.0, 0.0]}, "options": options.get(analysis, {})}
+    study = Study.from_config("one_bad", cfg)
+    with caplog.at_level("WARNING", logger="wingstore.study"):
+        ds = gather(study, [study.run(0, 1), study.run(1, 2)])
+    assert ds["status"].values.tolist() == [STATUS["failed"], STATUS["converged"]]
+    bad, good = ds.sel({"wing.sweep": -20.0}), ds.sel({"wing.sweep": 0.0})
+    for name, var in ds.data_vars.items():
+        if var.dtype.kind == "f":
+            assert bool(np.isnan(bad[name]).all()), name
+            assert bool(np.isfinite(good[name]).any()), name
+    monkeypatch.undo()
+    direct = Study.from_config("direct", {**cfg, "axes": {"wing.sweep": [0.0]}})
+    ref = gather(direct, [direct.run()]).isel({"wing.sweep": 0})
+    for name in ds.data_vars:
+        np.testing.assert_array_equal(good[name], ref[name])
+    assert ["failed: LinAlgError: singular matrix" in r.getMessage()
+            and "wing.sweep = -20.0" in r.getMessage() for r in caplog.records] == [True]
+
+
+def test_a_point_that_does_not_converge_is_flagged_and_logged(monkeypatch, caplog):
+    """A flutter search that reports ``converged=False`` gives status ``not_converged``
+    and a warning in the log; the sweep goes on."""
+    real = wingstore.study.flutter
+
+    def unconverged_at_0(case, **kwargs):
+        result = real(case, **kwargs)
+        return dataclasses.replace(result, converged=case.wing.sweep != 0.0)
+
+    monkeypatch.setattr(wingstore.study, "flutter", unconverged_at_0)
+    study = Study.from_config("loose", {"analysis": "flutter", "base": goland_dict(),
+                                        "axes": {"wing.sweep": [0.0, 10.0]}})
+    with caplog.at_level("WARNING", logger="wingstore.study"):
+        ds = gather(study, [study.run()])
+    assert ds["status"].values.tolist() == [STATUS["not_converged"], STATUS["converged"]]
+    assert np.isfinite(ds["flutter_speed"]).all()
+    assert [r.getMessage().endswith("(wing.sweep = 0.0): not converged")
+            for r in caplog.records] == [True]

@@ -18,6 +18,7 @@ left as a silent NaN.
 
 from __future__ import annotations
 
+import logging
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -34,12 +35,16 @@ from .vibration import modes
 
 __all__ = ["STATUS", "Study", "gather"]
 
-#: Values of the ``status`` variable (CF flag_values / flag_meanings).
+_LOG = logging.getLogger(__name__)
+
+#: Values of the ``status`` variable (CF flag_values / flag_meanings).  ``failed``: the
+#: solver raised at that point; its values are NaN and the reason is in the log.
 STATUS = {
     "converged": 0,
     "no_instability_below_max_speed": 1,
     "diverged_first": 2,
     "not_converged": 3,
+    "failed": 4,
 }
 _OPTIONS: dict[str, dict[str, Any]] = {
     "modes": {"count": 6},
@@ -155,19 +160,66 @@ class Study:
             try:
                 out.append(self.case(index))
             except CaseError as exc:
-                at = ", ".join(f"{k} = {v[i]}" for (k, v), i in
-                               zip(self.axes, np.unravel_index(index, self.shape), strict=True))
-                raise CaseError(f"studies.{self.name} at {at}: {exc}") from None
+                raise CaseError(f"studies.{self.name} at {self.describe(index)}: {exc}") from None
         return out
 
+    def _point(self, index: int) -> dict[str, tuple]:
+        try:
+            row = _evaluate(self.analysis, self.case(index), self.options)
+        # A sweep of hours must survive one bad point: any solver error is flagged.
+        except Exception as exc:
+            _LOG.warning("studies.%s point %d (%s): failed: %s: %s", self.name, index,
+                         self.describe(index), type(exc).__name__, exc)
+            row = _failed_row(self.analysis, self.options)
+        if row["status"][1] == STATUS["not_converged"]:
+            _LOG.warning("studies.%s point %d (%s): not converged", self.name, index,
+                         self.describe(index))
+        return row
+
+    def describe(self, index: int) -> str:
+        """Point ``index`` as ``key = value, ...`` over the axes (for messages)."""
+        return ", ".join(f"{k} = {v[i]}" for (k, v), i in
+                         zip(self.axes, np.unravel_index(index, self.shape), strict=True))
+
     def run(self, start: int = 0, stop: int | None = None) -> xr.Dataset:
-        """Results of points ``start`` to ``stop`` along a ``point`` dimension."""
+        """Results of points ``start`` to ``stop`` along a ``point`` dimension.
+
+        A point whose solver raises does not stop the others: it gets the status
+        ``failed`` and NaN values, and a warning with the reason goes to the log, as
+        does every ``not_converged`` point.
+        """
         stop = self.size if stop is None else stop
-        rows = [_evaluate(self.analysis, self.case(i), self.options) for i in range(start, stop)]
+        rows = [self._point(i) for i in range(start, stop)]
         data = {name: (("point", *dims), np.stack([r[name][1] for r in rows]))
                 for name, (dims, _) in rows[0].items()}
         ds = xr.Dataset(data, coords={"point": np.arange(start, stop)})
         return _annotate(ds, self)
+
+
+def _failed_row(analysis: str, options: dict[str, Any]) -> dict[str, tuple]:
+    """The row of a point whose solver raised: the names and shapes of
+    :func:`_evaluate`, NaN values, empty labels, status ``failed``."""
+    def nan(*dims: str, shape: tuple[int, ...] = ()) -> tuple:
+        return dims, np.full(shape, np.nan)
+
+    if analysis == "modes":
+        n = options["count"]
+        row = {"frequency": nan("mode", shape=(n,)), "mode_label": (("mode",), np.array([""] * n))}
+    elif analysis == "divergence":
+        row = {"divergence_pressure": nan(), "divergence_speed": nan()}
+    elif analysis == "static":
+        row = {"theta_eff_ratio": nan("eta", shape=RESPONSE_ETA.shape)}
+    elif analysis == "vg":
+        shape = (_axis_values("options.speeds", options["speeds"]).size, options["roots"])
+        row = {"frequency": nan("speed", "root", shape=shape),
+               "damping": nan("speed", "root", shape=shape),
+               "root_label": (("root",), np.array([""] * options["roots"]))}
+    else:
+        row = {name: nan() for name in ("flutter_speed", "flutter_frequency",
+                                        "reduced_frequency")}
+        row.update(flutter_mode=((), ""), divergence_speed=nan())
+    row["status"] = ((), STATUS["failed"])
+    return row
 
 
 def _evaluate(analysis: str, case: Case, options: dict[str, Any]) -> dict[str, tuple]:
