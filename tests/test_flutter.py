@@ -233,3 +233,36 @@ def test_hump_between_two_stable_samples_is_detected():
     for shift, hidden in ((0.0, True), (-0.2, False)):
         g = [np.array([0.1 + shift - (v - 1.5) ** 2]) for v in (0.0, 1.0, 2.0)]
         assert _hidden_crossing([0.0, 1.0], g[:2], 2.0, g[2]) is hidden
+
+
+@pytest.mark.parametrize(("sections", "low", "high"), [
+    ({"solver": {"terms": 2}}, 500.0, 10000.0),
+    ({"solver": {"terms": 1}, "wing": {"shear_ratio": 100.0}}, 500.0, 800.0),
+])
+def test_flutter_speed_does_not_depend_on_the_search_range(sections, low, high):
+    """The lowest onset below both limits is the same whatever the limit: found by
+    hypothesis (tests/test_properties.py), where a crossing inside the march's first
+    step was missed because g(V = 0) is exactly 0 and has no sign to compare."""
+    a, b = (wingstore.flutter(goland_dict(**sections), max_speed=m) for m in (low, high))
+    assert a.flutter_speed_m_s is not None and a.flutter_speed_m_s < low
+    assert b.flutter_speed_m_s == pytest.approx(a.flutter_speed_m_s, rel=1e-9)
+
+
+def test_flutter_with_one_term_and_no_tight_root_does_not_raise():
+    """n = 1 leaves two roots, neither steering the step past divergence (hypothesis)."""
+    result = wingstore.flutter(goland_dict(solver={"terms": 1}), max_speed=5000.0)
+    assert isinstance(result.converged, bool)
+
+
+def test_vg_at_a_single_speed_keeps_every_root():
+    """A V-g query at just the flutter speed must find the zero-damping root, as a query
+    that also passes through 300 m/s does; no two reported roots may coincide."""
+    case = goland_dict(wing={"plate_thickness_ratio": 0.5, "poisson_ratio": 0.0},
+                       solver={"terms": 3},
+                       tip_store={"mass_ratio": 1.0, "offset": -1.5, "gyration": 0.0})
+    onset = wingstore.flutter(case)
+    for speeds in ([onset.flutter_speed_m_s], [300.0, onset.flutter_speed_m_s]):
+        data = wingstore.vg(case, speeds)
+        at = np.argmin(np.abs(data.frequency_hz[-1] - onset.flutter_frequency_hz))
+        assert abs(data.frequency_hz[-1, at] - onset.flutter_frequency_hz) < 1e-6
+        assert abs(data.damping[-1, at]) < 1e-6

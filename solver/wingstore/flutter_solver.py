@@ -32,6 +32,10 @@ DEFAULT_MAX_SPEED = 500.0
 K_MIN = 1e-4
 #: Speed intervals of the march before adaptive refinement.
 BASE_STEPS = 40
+#: The march's first step, as a fraction of its last speed: small, because at V = 0 every
+#: damping is exactly 0 (no sign to compare) and the hump check needs three points, so a
+#: crossing inside a long first step would go unseen.
+FIRST_STEP = 1.0 / (4 * BASE_STEPS)
 #: Speed points after which the march stops refining steps (a bound on the work).
 MAX_MARCH_POINTS = 3000
 #: Damping |g| to which a crossing is refined.
@@ -230,7 +234,7 @@ def _march(roots: _Roots, stops: np.ndarray) -> _March:
     out = _March([0.0], [roots.start_p], [roots.start_vec.astype(complex)], [np.ones(r, bool)])
     g_hist = [np.zeros(r)]
     min_step = 1e-6 * max(stops[-1], 1.0)
-    step = stops[0]
+    step = min(stops[0], FIRST_STEP * stops[-1])
     for stop in stops:
         while out.speeds[-1] < stop:
             v0 = out.speeds[-1]
@@ -251,7 +255,9 @@ def _march(roots: _Roots, stops: np.ndarray) -> _March:
                 # separately (p = 0).
                 tight = ((-p.real < TIGHT_DAMPING_RATIO * np.abs(p))
                          & (np.abs(p.imag) * roots.b > K_QUASI_STATIC * v * roots.cos))
-                ok = (conv[tight].all() and _mac(out.vec[-1][tight], vec[tight]).min() >= 0.9
+                ok = (conv[tight].all()
+                      and (not tight.any()
+                           or _mac(out.vec[-1][tight], vec[tight]).min() >= 0.9)
                       and not np.any(_coincident(p, vec) & tight & ~_coincident(out.p[-1],
                                                                                out.vec[-1]))
                       and not (len(out.speeds) >= 3
@@ -304,6 +310,7 @@ def _refine(roots: _Roots, mode: int, march: _March, i: int) -> tuple[float, com
     """Speed between march points i and i + 1 at which root ``mode`` has zero damping,
     to |g| < CROSSING_TOLERANCE; each trial speed starts from the nearer march point."""
     lo, hi = march.speeds[i], march.speeds[i + 1]
+    lo = lo or 1e-9 * hi  # g(0) = 0 exactly: bracket from just above V = 0
     found: dict[float, complex] = {}
 
     def g_at(v: float) -> float:
@@ -328,6 +335,7 @@ def _crossings(roots: _Roots, march: _March) -> list[Crossing]:
     oscillatory = np.array([np.abs(p.imag) > STATIC_ROOT * roots.omega0 for p in march.p])
     for j in range(roots.r):
         sign = np.sign(g[:, j])
+        sign[0] = -1.0  # at V = 0+ the air damps every structural mode (g(0) is exactly 0)
         change = (sign[1:] * sign[:-1] < 0) & oscillatory[1:, j] & oscillatory[:-1, j]
         for i in np.flatnonzero(change):
             found = _refine(roots, j, march, i)
@@ -426,11 +434,13 @@ def vg(case: Case | dict, speeds: np.ndarray) -> VG:
     march = _march(roots, speeds)
     keep = [march.speeds.index(v) for v in speeds]  # every stop is a march point
     p = np.array([march.p[i] for i in keep])
+    # two trackers on one root: one mode was lost, whatever the step control said
+    lost = np.array([_coincident(march.p[i], march.vec[i]) for i in keep])
     return VG(
         speeds_m_s=speeds.copy(),
         frequency_hz=np.abs(p.imag) / (2 * np.pi),
         damping=damping(p),
         decay_rate=p.real,
         labels=roots.labels,
-        converged=np.array([march.converged[i] for i in keep]),
+        converged=np.array([march.converged[i] for i in keep]) & ~lost,
     )
