@@ -1,16 +1,32 @@
 # wingstore pipeline: studies -> chunks -> gathered NetCDF (results/<study>.nc).
-# Work in progress (issue 4): the CI figure regression against baselines is still to come.
+import sys
+
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
+
+from wingstore.case import CaseError
+from wingstore.pipeline_config import check_files, config_error
 
 min_version("9.0")
 
 # config/config.yaml unless a --configfile is given (CI: config/ci.yaml); never both merged.
+# Every user mistake ends the run here with one line "wingstore: error: ..." before any job.
 if not config:
+    try:
 
-    configfile: "config/config.yaml"
+        configfile: "config/config.yaml"
 
-
-validate(config, "config/schema.yaml")
+    except WorkflowError as exc:  # wingstore's reader names the line; snakemake's does not
+        try:
+            check_files(["config/config.yaml"])
+        except CaseError as problem:
+            sys.exit(f"wingstore: error: {problem}")
+        sys.exit(f"wingstore: error: config/config.yaml: {' '.join(str(exc).split())}")
+try:
+    check_files(workflow.configfiles)
+    validate(config, "config/schema.yaml")
+except (CaseError, WorkflowError) as exc:
+    sys.exit(f"wingstore: error: {config_error(exc)}")
 
 # A study name never holds a "/", so results/<study>.nc and its chunks cannot be confused.
 wildcard_constraints:

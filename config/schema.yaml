@@ -10,6 +10,11 @@ properties:
   studies:
     type: object
     description: study name -> {analysis, base, axes, options}
+    # reports/table1.md (rule table1, needed by rule all and the report) reads these two
+    required: [table1_goland, table1_stand_in]
+    propertyNames:
+      pattern: "^[^/]+$"
+      description: a study name holds no "/" (it names the file results/<study>.nc)
     additionalProperties:
       type: object
       properties:

@@ -170,7 +170,10 @@ BAD_CASES: list[tuple[str, Mutation, tuple[str, ...]]] = [
     ("structural_damping above 1", put("aero", {"structural_damping": 1.5}),
      ("aero.structural_damping = 1.5", "must be a number in [0, 1]")),
     ("plate_thickness_ratio 0", put("wing.plate_thickness_ratio", 0.0),
-     ("wing.plate_thickness_ratio = 0", "must be a number in (0, 0.5]")),
+     ("wing.plate_thickness_ratio = 0", "must be a number in [0.01, 0.5]")),
+    ("shear_ratio between 0 and 0.01", put("wing.shear_ratio", 1e-3),
+     ("wing.shear_ratio = 0.001", "must be 0 (Kirchhoff, rigid in shear) or a number in "
+      "[0.01, 1e+04]")),
     ("poisson_ratio 0.5", put("wing.poisson_ratio", 0.5),
      ("wing.poisson_ratio = 0.5", "must be a number in [0, 0.5)")),
     ("rigid_angle 45", put("static", {"rigid_angle": 45.0}),

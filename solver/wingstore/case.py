@@ -14,6 +14,7 @@ import difflib
 import math
 import numbers
 import re
+import reprlib
 from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -125,7 +126,9 @@ _WING: dict[str, Any] = {
     "warping": _Bool(default=False),
     "sweep": _Num(-90.0, 90.0, lo_open=True, hi_open=True, default=0.0),
     # Equivalent plate (docs/theory.md, section 3): thickness ratio t/c and Poisson's ratio.
-    "plate_thickness_ratio": _Num(0.0, 0.5, lo_open=True, default=0.1),
+    # t/c >= 0.01 and R = 0 or R >= MIN_SHEAR_RATIO: G' t ~ E t / R grows without bound
+    # as R (t/c)^2 -> 0 and swamps the bending terms (ill-conditioned; Kirchhoff is R = 0).
+    "plate_thickness_ratio": _Num(0.01, 0.5, default=0.1),
     "poisson_ratio": _Num(0.0, 0.5, hi_open=True, default=0.3),
 }
 _STORE: dict[str, Any] = {
@@ -165,9 +168,14 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
+_REPR = reprlib.Repr()  # a bounded repr: a huge value (YAML aliases of aliases) stays quick
+_REPR.maxlevel, _REPR.maxlist, _REPR.maxdict, _REPR.maxstring = 3, 8, 8, 80
+
+
 def _show(value: Any, limit: int = 60) -> str:
     """A value as it goes into a one-line message: repr, escaped, shortened."""
-    text = repr(value).encode("ascii", "backslashreplace").decode("ascii")
+    text = (repr(value) if isinstance(value, str | numbers.Number | type(None)) else
+            _REPR.repr(value)).encode("ascii", "backslashreplace").decode("ascii")
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
@@ -195,6 +203,13 @@ def _check_mapping(path: str, raw: Any, spec: Mapping[str, Any]) -> dict[str, An
         else:
             out[key] = rule.default
     return out
+
+
+#: Smallest positive R = E/G'.  Below R (t/c)^2 = 1e-8 the stiffness matrix loses
+#: digits (the Goland first frequency jitters by 1e-6 there, and modes() fails near
+#: 1e-14); with R >= 0.01 and t/c >= 0.01 it stays >= 1e-6.  R = 0.01 already differs
+#: from R = 0 by only 2e-6 in the Goland frequencies.
+MIN_SHEAR_RATIO = 0.01
 
 
 # ------------------------------------------------------------ typed case
@@ -225,6 +240,14 @@ class Wing:
     def aspect_ratio(self) -> float:
         """AR = 2 l / c, as in the paper's Eq. (18)."""
         return 2.0 * self.semispan / self.chord
+
+    @property
+    def omega_alpha(self) -> float:
+        """Reference torsion frequency of lambda = V / (b w_alpha), rad/s: the uncoupled
+        1st torsion frequency of the clean cantilever, (pi / 2 l) sqrt(GJ / I_alpha)
+        (docs/theory.md section 10; the paper does not define w_alpha)."""
+        return math.pi / (2.0 * self.semispan) * math.sqrt(self.torsion_stiffness
+                                                          / self.pitch_inertia)
 
 
 @dataclass(frozen=True)
@@ -365,7 +388,8 @@ def _join_path(parts: list[str | int]) -> str:
 
 def _validate(raw: Any) -> Case:
     if not isinstance(raw, Mapping):
-        raise CaseError(f"case = {type(raw).__name__}: must be a mapping with sections "
+        kind = "nothing (empty file)" if raw is None else type(raw).__name__
+        raise CaseError(f"case = {kind}: must be a mapping with sections "
                         f"{', '.join(_SECTIONS)}")
     for key in raw:
         if key not in _SECTIONS:
@@ -373,6 +397,9 @@ def _validate(raw: Any) -> Case:
     if "wing" not in raw:
         raise CaseError("wing: required section is missing")
     wing = Wing(**_check_mapping("wing", raw["wing"], _WING))
+    if 0.0 < wing.shear_ratio < MIN_SHEAR_RATIO:
+        raise CaseError(f"wing.shear_ratio = {_fmt(wing.shear_ratio)}: must be 0 (Kirchhoff, "
+                        f"rigid in shear) or a number in [{MIN_SHEAR_RATIO:g}, 1e+04]")
     inertia_floor = wing.mass * wing.mass_offset**2
     if wing.pitch_inertia <= inertia_floor:
         raise CaseError(
@@ -416,11 +443,49 @@ class _SafeLoader(yaml.SafeLoader):
 def _mapping_without_duplicates(loader: yaml.SafeLoader, node: yaml.MappingNode) -> dict:
     seen = set()
     for key_node, _ in node.value:
+        if key_node.tag == _MERGE_TAG:  # "<<: *anchor" merges a mapping; explicit keys win
+            continue
         key = loader.construct_object(key_node)
-        if key in seen:
+        try:
+            duplicate = key in seen
+        except TypeError:  # a list as a key: construct_mapping refuses it (ConstructorError)
+            continue
+        if duplicate:
             raise CaseError(f"line {key_node.start_mark.line + 1}: duplicate key {_show(key)}")
         seen.add(key)
     return loader.construct_mapping(node)
+
+
+_MERGE_TAG = "tag:yaml.org,2002:merge"
+
+
+def _no_duplicates(node: yaml.Node, path: str, seen: set[int] | None = None) -> None:
+    """Refuse a key given twice in one mapping, naming its key path (``wing.sweep``).
+
+    Each node is walked once, at its first path: an alias (``*anchor``) repeats a node
+    already checked, so neither a self-referring alias nor a chain of aliases (the
+    "billion laughs") makes the walk loop or blow up.
+    """
+    seen = set() if seen is None else seen
+    if id(node) in seen:
+        return
+    seen.add(id(node))
+    if isinstance(node, yaml.MappingNode):
+        keys: set[tuple[str, str]] = set()
+        for key_node, value_node in node.value:
+            if key_node.tag == _MERGE_TAG:
+                continue
+            name = key_node.value if isinstance(key_node, yaml.ScalarNode) else None
+            where = f"{path}.{name}" if path else str(name)
+            if name is not None:
+                if (key_node.tag, name) in keys:
+                    raise CaseError(f"line {key_node.start_mark.line + 1}: duplicate key "
+                                    f"{_show(name)} at {_show(where)[1:-1]}; give each key once")
+                keys.add((key_node.tag, name))
+            _no_duplicates(value_node, where, seen)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            _no_duplicates(item, f"{path}[{i}]", seen)
 
 
 _SafeLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG,
@@ -462,22 +527,47 @@ def load_case(source: str | Path | Mapping[str, Any] | Case) -> Case:
         return source
     if isinstance(source, str | Path):
         path = Path(source)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise CaseError(f"{path}: cannot read case file ({exc.strerror})") from None
-        except UnicodeDecodeError:
-            raise CaseError(f"{path}: case file is not UTF-8 text") from None
-        try:
-            source = yaml.load(text, Loader=_SafeLoader)
-        except CaseError as exc:  # raised by the loader itself (duplicate key)
-            raise CaseError(f"{path}: {exc}") from None
-        except yaml.YAMLError as exc:
-            where = getattr(exc, "problem_mark", None)
-            line = f" at line {where.line + 1}" if where else ""
-            raise CaseError(f"{path}: not valid YAML{line}") from None
+        source = read_yaml(path, "case file")
         try:
             return _validate(source)
         except CaseError as exc:  # name the file in front of the key path
             raise CaseError(f"{path}: {exc}") from None
     return _validate(source)
+
+
+def read_yaml(path: str | Path, what: str = "file") -> Any:
+    """The content of a YAML file, read safely; problems raise a one-line :class:`CaseError`.
+
+    The message starts with the path: a file that cannot be read, is not UTF-8, is not
+    valid YAML (with the line and the parser's reason) or gives a key twice in one
+    mapping (with the key path).  Tags such as ``!!python/object`` are refused, never run.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise CaseError(f"{path}: cannot read {what} ({exc.strerror})") from None
+    except UnicodeDecodeError:
+        raise CaseError(f"{path}: {what} is not UTF-8 text") from None
+    loader = _SafeLoader(text)
+    try:
+        node = loader.get_single_node()
+        if node is not None:
+            _no_duplicates(node, "")
+        return None if node is None else loader.construct_document(node)
+    except CaseError as exc:  # a duplicate key
+        raise CaseError(f"{path}: {exc}") from None
+    except yaml.YAMLError as exc:
+        where = getattr(exc, "problem_mark", None)
+        line = f" at line {where.line + 1}" if where else ""
+        reason = ": ".join(filter(None, (getattr(exc, "context", None),
+                                          getattr(exc, "problem", None))))
+        reason = " ".join(reason.encode("ascii", "backslashreplace").decode("ascii").split())
+        reason = f" ({reason[:157] + '...' if len(reason) > 160 else reason})" if reason else ""
+        raise CaseError(f"{path}: not valid YAML{line}{reason}") from None
+    except ValueError as exc:  # a scalar the loader cannot convert: date 2024-13-01, 10**5000
+        reason = " ".join(str(exc).encode("ascii", "backslashreplace").decode("ascii").split())
+        raise CaseError(f"{path}: not valid YAML (a value it cannot read: {reason[:160]})"
+                        ) from None
+    finally:
+        loader.dispose()

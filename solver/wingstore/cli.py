@@ -1,16 +1,19 @@
 """Command-line interface: ``wingstore {modes,static,divergence,flutter,vg} CASE [--json]``.
 
 A user mistake (bad case, bad option) prints one line to stderr and exits
-with status 2; nothing is written to stdout.
+with status 2; nothing is written to stdout and no output file is left behind
+(``vg --out/--plot`` are checked before the analysis and written only once all
+of them succeed).
 """
 
 from __future__ import annotations
 
 import argparse
+import difflib
 import json
 import math
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -50,10 +53,33 @@ def _finite(text: str) -> float:
     return value
 
 
+#: File types the V-g plot can be written as (the suffix of --plot).
+PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+
+
+def _output_path(suffixes: tuple[str, ...] = ()) -> Callable[[str], str]:
+    """argparse type: a file to write, in an existing folder (checked before any work)."""
+
+    def check(text: str) -> str:
+        path = Path(text)
+        if suffixes and path.suffix.lower() not in suffixes:
+            raise argparse.ArgumentTypeError(
+                f"{text!r}: must end in {', '.join(suffixes[:-1])} or {suffixes[-1]}")
+        if path.is_dir():
+            raise argparse.ArgumentTypeError(f"{text!r} is a directory; give a file name")
+        if not path.parent.is_dir():
+            raise argparse.ArgumentTypeError(f"{text!r}: no such directory {str(path.parent)!r}")
+        return text
+
+    return check
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="wingstore", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"wingstore {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    # Not required=True: main() names the commands when none is given.
+    sub = parser.add_subparsers(dest="command", parser_class=_Parser)
+    parser.set_defaults(commands=sub.choices)
 
     def command(name: str, help_text: str) -> argparse.ArgumentParser:
         p = sub.add_parser(name, help=help_text, description=help_text)
@@ -74,8 +100,9 @@ def _parser() -> argparse.ArgumentParser:
     p = command("vg", "frequency and damping of the roots against speed (V-g data)")
     p.add_argument("--speeds", type=_speed_range, required=True, metavar="START:STOP:N",
                    help="N speeds from START to STOP, m/s")
-    p.add_argument("--out", help="write the data to this NetCDF file")
-    p.add_argument("--plot", help="write a V-f / V-g figure to this PNG (or PDF) file")
+    p.add_argument("--out", type=_output_path(), help="write the data to this NetCDF file")
+    p.add_argument("--plot", type=_output_path(PLOT_SUFFIXES),
+                   help="write a V-f / V-g figure to this PNG (or PDF, SVG) file")
     return parser
 
 
@@ -170,10 +197,12 @@ def _vg(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     case = load_case(args.case)
     result = vg(case, args.speeds)
+    outputs = []
     if args.out:
-        _write_atomic(args.out, lambda tmp: vg_dataset(result, case).to_netcdf(tmp))
+        outputs.append((args.out, lambda tmp: vg_dataset(result, case).to_netcdf(tmp)))
     if args.plot:
-        _write_atomic(args.plot, lambda tmp: plot_vg(result, tmp))
+        outputs.append((args.plot, lambda tmp: plot_vg(result, tmp)))
+    _write_atomic(outputs)
     data = {"speeds_m_s": result.speeds_m_s.tolist(), "mode_labels": list(result.labels),
             "frequency_hz": result.frequency_hz.tolist(), "damping": result.damping.tolist()}
     head = f"{'V (m/s)':>8}" + "".join(f"  {lab[:14]:>14}" for lab in result.labels[:4])
@@ -185,16 +214,28 @@ def _vg(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
     return data, "\n".join(rows)
 
 
-def _write_atomic(path: str, write: Any) -> None:
-    """Write through a temporary name in the same folder, then rename: no partial file."""
-    target = Path(path)
-    tmp = target.with_name(f".{target.name}.tmp{target.suffix}")
+def _write_atomic(outputs: list[tuple[str, Callable[[Path], Any]]]) -> None:
+    """Write each output through a temporary name in its folder, then rename them all.
+
+    A failure leaves no output file behind: neither a partial one nor, when there are
+    several outputs, the ones written before the failure.
+    """
+    temporary = []
+    path = ""
     try:
-        write(tmp)
-        tmp.replace(target)
+        for path, write in outputs:
+            target = Path(path)
+            tmp = target.with_name(f".{target.name}.tmp{target.suffix}")
+            temporary.append((tmp, target))
+            write(tmp)
+        for tmp, target in temporary:
+            path = str(target)
+            tmp.replace(target)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        raise CaseError(f"{path}: cannot write ({exc.strerror})") from None
+        raise CaseError(f"{path}: cannot write ({exc.strerror or exc})") from None
+    finally:
+        for tmp, _ in temporary:
+            tmp.unlink(missing_ok=True)
 
 
 _COMMANDS = {"modes": _modes, "static": _static, "divergence": _divergence,
@@ -203,7 +244,12 @@ _COMMANDS = {"modes": _modes, "static": _static, "divergence": _divergence,
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args, extra = parser.parse_known_args(argv)
+    if args.command is None:
+        parser.error(f"no command given; choose from {', '.join(args.commands)}")
+    if extra:
+        _unrecognized(args.commands[args.command], extra)
     try:
         data, table = _COMMANDS[args.command](args)
     except CaseError as exc:
@@ -214,6 +260,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     else:
         print(table)
     return 0
+
+
+def _unrecognized(parser: argparse.ArgumentParser, extra: list[str]) -> NoReturn:
+    """argparse's "unrecognized arguments", with a did-you-mean and the allowed options."""
+    options = [o for a in parser._actions for o in a.option_strings if o.startswith("--")]
+    hint = ""
+    first = next((e.split("=")[0] for e in extra if e.startswith("-")), None)
+    if first is not None:
+        close = difflib.get_close_matches(first, options, n=1)
+        hint = f" (did you mean {close[0]}?)" if close else ""
+    parser.error(f"unrecognized arguments: {' '.join(extra)}{hint}; {parser.prog} takes one "
+                 f"case file and the options {', '.join(options)}")
 
 
 def _json_default(obj: Any) -> Any:

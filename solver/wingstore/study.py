@@ -18,6 +18,7 @@ left as a silent NaN.
 
 from __future__ import annotations
 
+import json
 import logging
 import math
 from collections.abc import Mapping, Sequence
@@ -33,7 +34,7 @@ from .flutter_solver import DEFAULT_MAX_SPEED, flutter, vg
 from .static import RESPONSE_ETA, divergence, static_response
 from .vibration import modes
 
-__all__ = ["STATUS", "Study", "gather"]
+__all__ = ["STATUS", "Study", "gather", "mode_branch"]
 
 _LOG = logging.getLogger(__name__)
 
@@ -80,8 +81,32 @@ def _axis_values(where: str, spec: Any) -> np.ndarray:
     if isinstance(spec, Sequence) and not isinstance(spec, str):
         if len(spec) == 0:
             raise CaseError(f"{where} = []: an axis needs at least one value")
-        return np.asarray(spec)
+        kinds = {bool if isinstance(v, bool) else float if isinstance(v, int | float)
+                 else type(v) for v in spec}
+        # mixed kinds stay as given, so the case check names the odd value, not str(0)
+        return np.asarray(spec) if len(kinds) == 1 else np.array(spec, dtype=object)
     raise CaseError(f"{where} = {spec!r}: must be a list of values or {{start, stop, num}}")
+
+
+def _check_option(where: str, key: str, value: Any) -> None:
+    """The allowed values of each option (those the analysis functions accept)."""
+    def number(v: Any) -> bool:
+        return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+
+    if key in ("count", "roots"):
+        if not (isinstance(value, int) and not isinstance(value, bool) and 1 <= value <= 100):
+            raise CaseError(f"{where} = {value!r}: must be an integer in [1, 100]")
+    elif key == "max_speed":
+        if not (number(value) and 0 < value <= 1e4):
+            raise CaseError(f"{where} = {value!r}: must be a number in (0, 10000] (m/s)")
+    elif key == "pressure_ratio":
+        if not (number(value) and 0 <= value < 1):
+            raise CaseError(f"{where} = {value!r}: must be a number in [0, 1)")
+    elif key == "speeds":
+        speeds = _axis_values(where, value)
+        if not (all(number(v) and 0 < v <= 1e4 for v in speeds.tolist())
+                and np.all(np.diff(speeds.astype(float)) > 0)):
+            raise CaseError(f"{where} = {value!r}: must be ascending speeds in (0, 10000] (m/s)")
 
 
 @dataclass(frozen=True)
@@ -132,6 +157,7 @@ class Study:
             if key not in options:
                 raise CaseError(f"{where}.options.{key}: unknown option for {analysis}; "
                                 f"allowed: {', '.join(options) or 'none'}")
+            _check_option(f"{where}.options.{key}", key, value)
             options[key] = value
         study = cls(name, analysis, base, axes, options)
         study.cases()  # every point valid before anything runs
@@ -300,8 +326,9 @@ def _annotate(ds: xr.Dataset, study: Study) -> xr.Dataset:
                                                          "long_name": "span station x2/l"}))
     ds.attrs.update(title=f"wingstore study {study.name}", Conventions="CF-1.8",
                     source=f"wingstore {__version__}", analysis=study.analysis,
-                    study=repr({"base": study.base, "options": study.options,
-                                "axes": {k: v.tolist() for k, v in study.axes}}))
+                    study=json.dumps({"base": study.base, "options": study.options,
+                                      "axes": {k: v.tolist() for k, v in study.axes}},
+                                     sort_keys=True))
     return ds
 
 
@@ -324,3 +351,22 @@ def gather(study: Study, chunks: Sequence[xr.Dataset]) -> xr.Dataset:
     data = {name: ((*keys, *var.dims[1:]), var.values.reshape(*study.shape, *var.shape[1:]),
                    var.attrs) for name, var in ds.data_vars.items()}
     return xr.Dataset(data, coords=coords, attrs=ds.attrs)
+
+
+def mode_branch(ds: xr.Dataset, x: str, label: str) -> xr.DataArray:
+    """Of a gathered ``modes`` study: the ascending-order frequency branch that is the
+    mode ``label`` ("1st bending", ...) at the first value of axis ``x``, along ``x``.
+
+    Following a branch rather than a label keeps curves continuous where modes veer and
+    exchange character (their strain-energy labels then swap between branches).  NaN
+    where no mode has that label at the first ``x``.
+
+    Examples
+    --------
+    >>> ds = xr.Dataset({"frequency": (("R", "mode"), [[1.0, 2.0], [1.5, 1.8]]),
+    ...                  "mode_label": (("R", "mode"), [["a", "b"], ["b", "a"]])})
+    >>> mode_branch(ds, "R", "b").values.tolist()
+    [2.0, 1.8]
+    """
+    first = ds["mode_label"].isel({x: 0}, drop=True) == label
+    return ds["frequency"].isel(mode=first.argmax("mode")).where(first.any("mode"))

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import xarray as xr
 
-__all__ = ["table1_markdown"]
+__all__ = ["STUDY_ANALYSES", "table1_markdown"]
+
+#: The studies Table 1 reads and the analysis each must have.
+STUDY_ANALYSES = {"table1_goland": "flutter", "table1_stand_in": "flutter"}
 
 #: Published rows (../shared/reference/benchmarks.md, sections 1 and 2): (source, km/h, Hz).
 GOLAND_ROWS = [

@@ -4,19 +4,14 @@ import sys
 
 from wingstore.case import CaseError
 from wingstore.figures import FIGURES
+from wingstore.pipeline_config import check_outputs
 from wingstore.study import Study
 
 try:
     STUDIES = {name: Study.from_config(name, cfg) for name, cfg in config["studies"].items()}
+    check_outputs(config["figures"], STUDIES)
 except CaseError as exc:
     sys.exit(f"wingstore: error: {exc}")
-for _figure in config["figures"]:
-    if _figure not in FIGURES:
-        sys.exit(f"wingstore: error: figures.{_figure}: unknown figure; allowed: "
-                 f"{', '.join(FIGURES)}")
-    for _study in FIGURES[_figure][0]:
-        if _study not in STUDIES:
-            sys.exit(f"wingstore: error: figures.{_figure}: needs the study {_study}")
 
 
 def chunk_count(study):

@@ -1,0 +1,15 @@
+# kind: case
+# about: a zero lift slope
+# expect: aero.lift_slope = 0
+# expect: must be "finite-span" or a number in (0, 10]
+wing:
+  semispan: 6.096
+  chord: 1.8288
+  elastic_axis: 0.33
+  mass_axis: 0.43
+  mass: 35.71
+  pitch_inertia: 8.64
+  bending_stiffness: 9.77e6
+  torsion_stiffness: 0.987e6
+aero:
+  lift_slope: 0

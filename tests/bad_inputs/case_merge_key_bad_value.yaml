@@ -1,0 +1,17 @@
+# kind: case
+# about: YAML merge keys are read; the merged store's own value is checked
+# expect: stores[1].position = 1.2
+# expect: must be a number in [0, 1]
+wing:
+  semispan: 6.096
+  chord: 1.8288
+  elastic_axis: 0.33
+  mass_axis: 0.43
+  mass: 35.71
+  pitch_inertia: 8.64
+  bending_stiffness: 9.77e6
+  torsion_stiffness: 0.987e6
+stores:
+  - &store {mass_ratio: 0.5, position: 0.5, gyration: 0.1}
+  - <<: *store
+    position: 1.2

@@ -1,0 +1,12 @@
+# kind: case
+# about: a required wing key left out
+# expect: wing.torsion_stiffness: required key is missing
+# expect: must be a number in (0, 1e+13]
+wing:
+  semispan: 6.096
+  chord: 1.8288
+  elastic_axis: 0.33
+  mass_axis: 0.43
+  mass: 35.71
+  pitch_inertia: 8.64
+  bending_stiffness: 9.77e6

@@ -1,0 +1,14 @@
+# kind: case
+# about: 1 for a boolean
+# expect: wing.warping = 1
+# expect: must be true or false
+wing:
+  semispan: 6.096
+  chord: 1.8288
+  elastic_axis: 0.33
+  mass_axis: 0.43
+  mass: 35.71
+  pitch_inertia: 8.64
+  bending_stiffness: 9.77e6
+  torsion_stiffness: 0.987e6
+  warping: 1

@@ -1,0 +1,14 @@
+# kind: case
+# about: sweep at the open end of its range
+# expect: wing.sweep = 90
+# expect: must be a number in (-90, 90)
+wing:
+  semispan: 6.096
+  chord: 1.8288
+  elastic_axis: 0.33
+  mass_axis: 0.43
+  mass: 35.71
+  pitch_inertia: 8.64
+  bending_stiffness: 9.77e6
+  torsion_stiffness: 0.987e6
+  sweep: 90

@@ -1,0 +1,15 @@
+# kind: case
+# about: a misspelt wing key
+# expect: case_unknown_key.yaml: wing.sweeep: unknown key
+# expect: (did you mean 'sweep'?)
+# expect: allowed: semispan, chord, elastic_axis
+wing:
+  semispan: 6.096
+  chord: 1.8288
+  elastic_axis: 0.33
+  mass_axis: 0.43
+  mass: 35.71
+  pitch_inertia: 8.64
+  bending_stiffness: 9.77e6
+  torsion_stiffness: 0.987e6
+  sweeep: 10

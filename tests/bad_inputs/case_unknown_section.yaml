@@ -1,0 +1,16 @@
+# kind: case
+# about: a misspelt section
+# expect: store: unknown key
+# expect: (did you mean 'stores'?)
+# expect: allowed: wing, stores, tip_store, flow, aero, static, solver
+wing:
+  semispan: 6.096
+  chord: 1.8288
+  elastic_axis: 0.33
+  mass_axis: 0.43
+  mass: 35.71
+  pitch_inertia: 8.64
+  bending_stiffness: 9.77e6
+  torsion_stiffness: 0.987e6
+store:
+  - {mass_ratio: 0.5, position: 0.5}

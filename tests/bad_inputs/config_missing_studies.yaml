@@ -1,0 +1,5 @@
+# kind: config
+# about: no studies at all
+# base: ci
+# expect: studies: required key is missing
+studies: <delete>
