@@ -6,6 +6,9 @@
 # YAML note: Snakemake reads this file as YAML 1.1, so write exponents with a sign
 # (9.77e+6, not 9.77e6).
 
+# Points per solve job.  Flutter takes about 0.1 s a point; the cheap analyses (modes,
+# static, divergence: a few ms a point) set their own chunk_size so that one job does a
+# whole study and job start-up (about 1.5 s) does not dominate.
 chunk_size: 20
 
 # CHOICE: the paper's AR 6.16 tip-weight wing (Goland & Luke 1948) has no public data
@@ -19,6 +22,7 @@ chunk_size: 20
 studies:
   fig02_goland:
     analysis: divergence
+    chunk_size: 200
     base: &goland
       wing: {semispan: 6.096, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
              mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
@@ -28,6 +32,7 @@ studies:
       wing.shear_ratio: [0, 100, 1000]
   fig02_tip_weight_stand_in:
     analysis: divergence
+    chunk_size: 200
     base: &stand_in
       wing: {semispan: 5.633, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
              mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
@@ -37,6 +42,7 @@ studies:
       wing.shear_ratio: [0, 100, 1000]
   fig03_tip_store_mass:
     analysis: static
+    chunk_size: 200
     base:
       wing: {semispan: 5.633, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
              mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
@@ -48,6 +54,7 @@ studies:
     options: {pressure_ratio: 0.7}
   fig04_tip_store_offset:
     analysis: static
+    chunk_size: 200
     base:
       wing: {semispan: 5.633, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
              mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
@@ -59,6 +66,7 @@ studies:
     options: {pressure_ratio: 0.7}
   fig05_wing_store_position:
     analysis: static
+    chunk_size: 200
     base:
       wing: {semispan: 5.633, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
              mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
@@ -70,6 +78,7 @@ studies:
     options: {pressure_ratio: 0.7}
   fig06_shear_flexibility:
     analysis: modes
+    chunk_size: 200
     base:
       <<: *goland
       stores: [{mass_ratio: 0.0, position: 0.5, offset: 0.3, gyration: 0.1}]
@@ -78,6 +87,7 @@ studies:
       stores[0].mass_ratio: [0.0, 0.5]
   fig07_store_mass:
     analysis: modes
+    chunk_size: 200
     base:
       wing: {semispan: 6.096, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
              mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
@@ -88,6 +98,7 @@ studies:
       stores[0].position: [0.25, 0.5, 0.75]
   fig08_tip_mass_and_store_position:
     analysis: modes
+    chunk_size: 200
     base:
       wing: {semispan: 6.096, chord: 1.8288, elastic_axis: 0.33, mass_axis: 0.43,
              mass: 35.71, pitch_inertia: 8.64, bending_stiffness: 9.77e+6,
@@ -163,15 +174,15 @@ figures:
   fig05:
     caption: "theta_eff/theta_0 along the span, R = 100, q_n = 0.7 (q_n)_div, for several sweeps and wing-store positions eta_w (mu_w = 0.5, store c.g. on the elastic axis, K = 0.1 c). STAND-IN AR 6.16 wing; theta_0 = 1 deg, store weights on."
   fig06:
-    caption: "1st/2nd bending and torsion frequencies vs R, Goland wing, clean and with a mid-span store (mu_w = 0.5, c.g. 0.3 c aft, K = 0.1 c: chosen). Modes named by strain-energy share. Equivalent plate t/c = 0.10."
+    caption: "1st/2nd bending and torsion frequencies vs R, Goland wing, clean and with a mid-span store (mu_w = 0.5, c.g. 0.3 c aft, K = 0.1 c: chosen). The four lowest modes by number; on the clean wing at R -> 0 they are 1st bending, 1st torsion, 2nd torsion (27 % bending strain energy, often called 2nd bending) and 2nd bending; with the store all but the first are coupled. Equivalent plate t/c = 0.10."
   fig07:
-    caption: "The four frequencies vs store mass mu_w for three store positions, Goland wing, R = 100; store c.g. 0.3 c aft, K = 0.1 c (chosen)."
+    caption: "The four frequencies vs store mass mu_w for three store positions, Goland wing, R = 100; store c.g. 0.3 c aft, K = 0.1 c (chosen). Curves follow the ascending-order branches, named by their character at mu_w = 0."
   fig08:
-    caption: "1st/2nd bending frequencies vs wing-store position eta_w for several tip-store masses mu_T; Goland wing, R = 100, mu_w = 0.5 (c.g. 0.3 c aft, K = 0.1 c; tip store on the axis, K = 0.1 c: chosen)."
+    caption: "1st/2nd bending frequencies vs wing-store position eta_w for several tip-store masses mu_T; Goland wing, R = 100, mu_w = 0.5 (c.g. 0.3 c aft, K = 0.1 c; tip store on the axis, K = 0.1 c: chosen). Curves follow the ascending-order branches that are 1st/2nd bending with the store at the root (eta_w = 0)."
   fig09:
-    caption: "Frequency and damping of the four lowest p-k roots vs flight speed, R -> 0 (solid) and R = 100 (dashed), warping restraint on, e_T = 0 (case I). STAND-IN for the AR 6.16 tip-weight wing (Goland wing, semispan 5.633 m, tip store 0.2 wing masses on the elastic axis, K = 0.1 c). The paper plots against lambda = V/(b w_alpha)."
+    caption: "Frequency and damping of the four lowest p-k roots vs lambda, R -> 0 (solid) and R = 100 (dashed), warping restraint on, e_T = 0 (case I). STAND-IN for the AR 6.16 tip-weight wing (Goland wing, semispan 5.633 m, tip store 0.2 wing masses on the elastic axis, K = 0.1 c). lambda = V/(b w_alpha) with b = c/2 and w_alpha = (pi/2l) sqrt(GJ/I_alpha) = 94.3 rad/s, the uncoupled torsion frequency (chosen: the paper does not define w_alpha; docs/theory.md sec. 10)."
   fig10:
-    caption: "Flutter speed vs tip-weight c.g. offset, R -> 0 and R = 100, warping restraint on. STAND-IN for the AR 6.16 tip-weight wing (Goland wing, semispan 5.633 m, tip store 0.2 wing masses, K = 0.1 c). The paper plots lambda_F = V_F/(b w_alpha)."
+    caption: "Flutter speed lambda_F = V_F/(b w_alpha) vs tip-weight c.g. offset, R -> 0 and R = 100, warping restraint on. STAND-IN for the AR 6.16 tip-weight wing (Goland wing, semispan 5.633 m, tip store 0.2 wing masses, K = 0.1 c). b = c/2, w_alpha = (pi/2l) sqrt(GJ/I_alpha) = 94.3 rad/s (chosen; docs/theory.md sec. 10)."
   fig11:
     caption: "Flutter speed vs sweep, Goland wing, clean and with a 0.7 store at mid-span (c.g. 0.3 c aft, K = 0.1 c: chosen), R -> 0 and R = 100; dashed: divergence speed of the dynamic system. Theodorsen strip theory (BAH swept variant), exact C(k)."
   fig12:

@@ -26,6 +26,10 @@ properties:
           type: object
         options:
           type: object
+        chunk_size:
+          type: integer
+          minimum: 1
+          description: sweep points per solve job of this study (default the top-level chunk_size)
       required: [analysis, base]
       additionalProperties: false
   figures:

@@ -8,6 +8,7 @@ are reproducible byte for byte.
 from __future__ import annotations
 
 import itertools
+import json
 from collections.abc import Callable, Mapping
 from pathlib import Path
 
@@ -17,9 +18,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import xarray as xr
 
-from .study import STATUS
+from .case import load_case
+from .study import STATUS, mode_branch
 
-__all__ = ["FIGURES", "render", "save"]
+__all__ = ["FIGURES", "STUDY_ANALYSES", "render", "save"]
 
 Datasets = Mapping[str, xr.Dataset]
 
@@ -43,10 +45,10 @@ def _curves(ax, da: xr.DataArray, x: str, style: dict[str, float] | None = None,
         ax.plot(da[x].values, da.sel(sel).values, label=prefix + label, **plot)
 
 
-def _mode_frequency(ds: xr.Dataset, label: str) -> xr.DataArray:
-    """Frequency of the mode named ``label`` ("1st bending", ...) at every point."""
-    hit = ds["mode_label"] == label
-    return ds["frequency"].where(hit).max("mode")
+def _lambda(ds: xr.Dataset) -> float:
+    """b w_alpha of a study's base wing (docs/theory.md section 10), m/s."""
+    wing = load_case(json.loads(ds.attrs["study"])["base"]).wing
+    return 0.5 * wing.chord * wing.omega_alpha
 
 
 def fig02(data: Datasets) -> plt.Figure:
@@ -67,24 +69,33 @@ def _static(study: str) -> Callable[[Datasets], plt.Figure]:
     return draw
 
 
-def _frequencies(study: str, x: str, labels: tuple[str, ...], xlabel: str
+def _frequencies(study: str, x: str, labels: tuple[str, ...] | int, xlabel: str
                  ) -> Callable[[Datasets], plt.Figure]:
+    """Mode branches named ``labels`` at the first ``x`` (:func:`mode_branch`), or the
+    ``labels`` lowest modes by number, where the first ``x`` is itself store-coupled."""
     def draw(data: Datasets) -> plt.Figure:
+        ds = data[study]
         fig, ax = plt.subplots()
-        for label in labels:
-            _curves(ax, _mode_frequency(data[study], label), x, prefix=f"{label}: ")
+        if isinstance(labels, int):
+            for k in range(labels):
+                _curves(ax, ds["frequency"].isel(mode=k), x, prefix=f"mode {k + 1}: ")
+        for label in () if isinstance(labels, int) else labels:
+            _curves(ax, mode_branch(ds, x, label), x, prefix=f"{label}: ")
         ax.set(xlabel=xlabel, ylabel="frequency f [Hz]")
         return fig
     return draw
 
 
 def _flutter(study: str, x: str, var: str, xlabel: str, ylabel: str,
-             divergence: bool = False) -> Callable[[Datasets], plt.Figure]:
+             divergence: bool = False, as_lambda: bool = False
+             ) -> Callable[[Datasets], plt.Figure]:
+    """``as_lambda``: plot ``var`` / (b w_alpha), the paper's lambda_F."""
     def draw(data: Datasets) -> plt.Figure:
         ds = data[study]
         fig, ax = plt.subplots()
+        scale = _lambda(ds) if as_lambda else 1.0
         # flutter is drawn where it is the critical instability, as in the paper's Fig. 11
-        _curves(ax, ds[var].where(ds["status"] != STATUS["diverged_first"]), x)
+        _curves(ax, ds[var].where(ds["status"] != STATUS["diverged_first"]) / scale, x)
         if divergence:  # stores do not change it: one curve per R
             div = ds["divergence_speed"].isel({d: 0 for d in ds["divergence_speed"].dims
                                                if d not in (x, "wing.shear_ratio")})
@@ -96,17 +107,19 @@ def _flutter(study: str, x: str, var: str, xlabel: str, ylabel: str,
 
 def fig09(data: Datasets) -> plt.Figure:
     ds = data["fig09_vg_tip_weight"]
+    lam = ds["speed"] / _lambda(ds)
     fig, (ax_f, ax_g) = plt.subplots(2, 1, sharex=True)
     for r in ds["wing.shear_ratio"].values:
         one = ds.sel({"wing.shear_ratio": r})
         style = "-" if r == 0 else "--"
         for j in range(one.sizes["root"]):
             label = f"{one['root_label'].values[j]}, {_label('wing.shear_ratio', r)}"
-            ax_f.plot(ds["speed"], one["frequency"].isel(root=j), style, label=label)
-            ax_g.plot(ds["speed"], one["damping"].isel(root=j), style)
+            ax_f.plot(lam, one["frequency"].isel(root=j), style, label=label)
+            ax_g.plot(lam, one["damping"].isel(root=j), style)
     ax_g.axhline(0.0, color="black", linewidth=0.8)
     ax_f.set(ylabel="frequency f [Hz]")
-    ax_g.set(xlabel="flight speed V [m/s]", ylabel="damping g", ylim=(-1.0, 0.5))
+    ax_g.set(xlabel="λ = V / (b ω_α)", ylabel="damping g",  # noqa: RUF001
+             ylim=(-1.0, 0.5))
     return fig
 
 
@@ -120,7 +133,7 @@ FIGURES: dict[str, tuple[tuple[str, ...], Callable[[Datasets], plt.Figure]]] = {
     "fig04": (("fig04_tip_store_offset",), _static("fig04_tip_store_offset")),
     "fig05": (("fig05_wing_store_position",), _static("fig05_wing_store_position")),
     "fig06": (("fig06_shear_flexibility",), _frequencies(
-        "fig06_shear_flexibility", "wing.shear_ratio", FOUR, "R = E / G'")),
+        "fig06_shear_flexibility", "wing.shear_ratio", 4, "R = E / G'")),
     "fig07": (("fig07_store_mass",), _frequencies(
         "fig07_store_mass", "stores[0].mass_ratio", FOUR, "store mass ratio μ_w")),
     "fig08": (("fig08_tip_mass_and_store_position",), _frequencies(
@@ -129,7 +142,8 @@ FIGURES: dict[str, tuple[tuple[str, ...], Callable[[Datasets], plt.Figure]]] = {
     "fig09": (("fig09_vg_tip_weight",), fig09),
     "fig10": (("fig10_tip_weight_offset",), _flutter(
         "fig10_tip_weight_offset", "tip_store.offset", "flutter_speed",
-        "tip-weight c.g. offset e_T = ξ_T", "V_F [m/s]")),
+        "tip-weight c.g. offset e_T = ξ_T", "λ_F = V_F / (b ω_α)",  # noqa: RUF001
+        as_lambda=True)),
     "fig11": (("fig11_12_sweep",), _flutter("fig11_12_sweep", "wing.sweep", "flutter_speed",
                                             "sweep angle Λ [deg]", "V_F [m/s]",
                                             divergence=True)),
@@ -141,6 +155,17 @@ FIGURES: dict[str, tuple[tuple[str, ...], Callable[[Datasets], plt.Figure]]] = {
     "fig14": (("fig13_14_store_position",), _flutter(
         "fig13_14_store_position", "stores[0].position", "flutter_frequency",
         "wing store position η_w", "f_F [Hz]")),
+}
+
+
+#: The analysis each study that a figure reads must have (checked before any job runs).
+STUDY_ANALYSES = {
+    "fig02_goland": "divergence", "fig02_tip_weight_stand_in": "divergence",
+    "fig03_tip_store_mass": "static", "fig04_tip_store_offset": "static",
+    "fig05_wing_store_position": "static", "fig06_shear_flexibility": "modes",
+    "fig07_store_mass": "modes", "fig08_tip_mass_and_store_position": "modes",
+    "fig09_vg_tip_weight": "vg", "fig10_tip_weight_offset": "flutter",
+    "fig11_12_sweep": "flutter", "fig13_14_store_position": "flutter",
 }
 
 

@@ -10,6 +10,7 @@ A study is declarative (the pipeline reads it from ``config/config.yaml``):
       wing.sweep: {start: -60, stop: 60, num: 25}
       stores[0].mass_ratio: [0.0, 0.7]
     options: {max_speed: 500}
+    chunk_size: 20                  # points per pipeline job (default: the config's)
 
 Every point is validated before anything runs (:meth:`Study.cases`); a
 point that fails at run time is flagged in the ``status`` variable, never
@@ -128,6 +129,9 @@ class Study:
     base: dict[str, Any]
     axes: tuple[tuple[str, np.ndarray], ...]
     options: dict[str, Any] = field(default_factory=dict)
+    #: Points per pipeline job, if not the config's ``chunk_size`` (cheap analyses take
+    #: a few ms a point, so job start-up would dominate small chunks).
+    chunk_size: int | None = None
 
     @classmethod
     def from_config(cls, name: str, config: Mapping[str, Any]) -> Study:
@@ -135,10 +139,15 @@ class Study:
         where = f"studies.{name}"
         if not isinstance(config, Mapping):
             raise CaseError(f"{where}: must be a mapping with analysis, base, axes, options")
-        unknown = set(config) - {"analysis", "base", "axes", "options"}
+        unknown = set(config) - {"analysis", "base", "axes", "options", "chunk_size"}
         if unknown:
             raise CaseError(f"{where}.{sorted(unknown)[0]}: unknown key; "
-                            "allowed: analysis, base, axes, options")
+                            "allowed: analysis, base, axes, options, chunk_size")
+        chunk = config.get("chunk_size")
+        if chunk is not None and not (isinstance(chunk, int) and not isinstance(chunk, bool)
+                                      and 1 <= chunk <= 1_000_000):
+            raise CaseError(f"{where}.chunk_size = {chunk!r}: must be an integer in "
+                            "[1, 1000000]")
         analysis = config.get("analysis")
         if analysis not in _OPTIONS:
             raise CaseError(f"{where}.analysis = {analysis!r}: must be one of "
@@ -159,7 +168,7 @@ class Study:
                                 f"allowed: {', '.join(options) or 'none'}")
             _check_option(f"{where}.options.{key}", key, value)
             options[key] = value
-        study = cls(name, analysis, base, axes, options)
+        study = cls(name, analysis, base, axes, options, chunk)
         study.cases()  # every point valid before anything runs
         return study
 

@@ -14,8 +14,12 @@ except CaseError as exc:
     sys.exit(f"wingstore: error: {exc}")
 
 
+def chunk_size(study):
+    return STUDIES[study].chunk_size or config["chunk_size"]
+
+
 def chunk_count(study):
-    return -(-STUDIES[study].size // config["chunk_size"])
+    return -(-STUDIES[study].size // chunk_size(study))
 
 
 def chunk_files(wildcards):

@@ -5,8 +5,8 @@ rule solve_chunk:
         "logs/solve/{study}/chunk-{chunk}.log",
     params:
         study=lambda wildcards: STUDIES[wildcards.study],
-        start=lambda wildcards: int(wildcards.chunk) * config["chunk_size"],
-        stop=lambda wildcards: min((int(wildcards.chunk) + 1) * config["chunk_size"],
+        start=lambda wildcards: int(wildcards.chunk) * chunk_size(wildcards.study),
+        stop=lambda wildcards: min((int(wildcards.chunk) + 1) * chunk_size(wildcards.study),
                                    STUDIES[wildcards.study].size),
     script:
         "../scripts/solve_chunk.py"
