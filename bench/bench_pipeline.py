@@ -21,26 +21,31 @@ import yaml
 from timing import positive_int
 
 ROOT = Path(__file__).resolve().parents[1]
-SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1",
+       "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
 
 
 def timed(args: list[str], where: Path) -> float:
+    """Wall time of the pipeline as `make figures` runs it (workflow/run)."""
     start = time.perf_counter()
-    subprocess.run([SNAKEMAKE, *args], cwd=where, env=ENV, check=True,
+    subprocess.run([str(where / "workflow" / "run"), *args], cwd=where, env=ENV, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return time.perf_counter() - start
 
 
 def big_study(points: int) -> dict:
-    """A divergence study of ``points`` points over sweep x R (1000 R values per sweep)."""
+    """A divergence study of ``points`` points over sweep x R (1000 R values per sweep),
+    beside the two small studies of Table 1 that every config has."""
     with open(ROOT / "config" / "config.yaml") as f:
-        base = yaml.safe_load(f)["studies"]["fig02_goland"]["base"]
+        studies = yaml.safe_load(f)["studies"]
     per_sweep = 1000
-    return {"chunk_size": 500, "figures": {}, "studies": {"big": {
-        "analysis": "divergence", "base": base,
-        "axes": {"wing.sweep": {"start": -50, "stop": 10, "num": max(points // per_sweep, 1)},
-                 "wing.shear_ratio": {"start": 0, "stop": 1000, "num": per_sweep}}}}}
+    return {"chunk_size": 500, "figures": {}, "studies": {
+        "table1_goland": studies["table1_goland"],
+        "table1_stand_in": studies["table1_stand_in"],
+        "big": {"analysis": "divergence", "base": studies["fig02_goland"]["base"],
+                "axes": {"wing.sweep": {"start": -50, "stop": 10,
+                                        "num": max(points // per_sweep, 1)},
+                         "wing.shear_ratio": {"start": 0, "stop": 1000, "num": per_sweep}}}}}
 
 
 def main(argv: list[str] | None = None) -> int:

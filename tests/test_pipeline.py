@@ -7,10 +7,13 @@ do nothing.
 
 from __future__ import annotations
 
+import base64
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -116,6 +119,33 @@ def test_report_shows_every_figure_and_table1(workdir):
     assert "<th>source</th>" in page and "Goland &amp; Luke (1948), exact" in page
 
 
+def test_report_compares_every_stated_behaviour_and_counts_point_status(workdir):
+    """The report checks each of the paper's stated behaviours (figures.md items) on the
+    gathered data and lists every study's point status."""
+    from wingstore.paper_checks import CHECKS
+
+    page = (workdir / "reports" / "index.html").read_text()
+    assert "The paper's stated behaviours, checked on these results" in page
+    for item, (_, figures, _, _) in CHECKS.items():
+        assert f"<tr><td>{item}</td><td>{figures}</td>" in page
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    for name in config["studies"]:
+        assert f"<tr><td>{name}</td>" in page
+
+
+def test_ci_config_mirrors_the_paper_config():
+    """config/ci.yaml is config/config.yaml with coarser axes (and fewer V-g speeds): the
+    same studies, analyses, base cases, axis keys and figure captions."""
+    full, ci = (yaml.safe_load((ROOT / "config" / f"{n}.yaml").read_text())
+                for n in ("config", "ci"))
+    assert list(ci["studies"]) == list(full["studies"])
+    for name, study in full["studies"].items():
+        coarse = ci["studies"][name]
+        assert (coarse["analysis"], coarse["base"], list(coarse["axes"])) == (
+            study["analysis"], study["base"], list(study["axes"])), name
+    assert ci["figures"] == full["figures"]
+
+
 #: Regression tolerances: datasets to 1e-7 relative (the solvers converge far tighter; this
 #: leaves room for BLAS differences), figures to an RMS of 2 grey levels (out of 255).
 DATA_RTOL = 1e-7
@@ -143,3 +173,65 @@ def test_figures_match_baselines(workdir):
                                 str(workdir / "reports" / "figures" / f"{figure}.png"),
                                 tol=IMAGE_RMS)
         assert result is None, result
+
+
+#: The pipeline's entry point for `make figures` (workflow/run: stale-lock safe, resumes).
+RUN = ROOT / "workflow" / "run"
+
+
+def run_pipeline(where: Path, **popen) -> subprocess.Popen:
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1",
+           "PATH": f"{SNAKEMAKE.parent}{os.pathsep}{os.environ['PATH']}"}
+    return subprocess.Popen([str(where / "workflow" / "run"), "-c2", "--quiet",
+                             "--configfile=config/ci.yaml", "all"], cwd=where, env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True, **popen)
+
+
+def interrupt_after_some_chunks(where: Path, sig: signal.Signals) -> dict[Path, int]:
+    """Start the pipeline, send ``sig`` to its whole process group (as Ctrl-C or a
+    killed session does) once a few chunks are written; the mtimes of the chunks that
+    Snakemake had recorded as finished."""
+    proc = run_pipeline(where)
+    deadline = time.monotonic() + 300
+    while len(list((where / "results").glob("*/chunk-*.nc"))) < 6:
+        assert proc.poll() is None, "the run ended before it could be interrupted"
+        assert time.monotonic() < deadline, "no chunk written within 300 s"
+        time.sleep(0.1)
+    os.killpg(proc.pid, sig)
+    proc.communicate(timeout=120)
+    assert proc.returncode != 0
+    assert not (where / "reports" / "index.html").exists()
+    # a job killed between writing its file and Snakemake noting it done is redone
+    incomplete = {base64.urlsafe_b64decode(p.name).decode()
+                  for p in (where / ".snakemake" / "incomplete").glob("*")}
+    return {p: p.stat().st_mtime_ns for p in (where / "results").glob("*/chunk-*.nc")
+            if str(p.relative_to(where)) not in incomplete}
+
+
+@pytest.mark.parametrize("sig", [None, signal.SIGINT, signal.SIGKILL],
+                         ids=["clean", "SIGINT", "SIGKILL"])
+def test_runs_are_reproducible_even_when_interrupted(workdir, tmp_path, sig):
+    """A second clean run, and a run killed part-way (SIGINT, SIGKILL) and started again,
+    give gathered datasets identical to the first run's (attributes included) and
+    byte-identical PNG and PDF files; a resumed run keeps the chunks it had finished and
+    never reads a half-written file (chunks are written to a temporary name, then
+    renamed)."""
+    copy_workflow(tmp_path)
+    finished = interrupt_after_some_chunks(tmp_path, sig) if sig else {}
+    again = run_pipeline(tmp_path)
+    _, err = again.communicate(timeout=900)
+    assert again.returncode == 0, err
+    for chunk, mtime in finished.items():
+        assert chunk.stat().st_mtime_ns == mtime, f"{chunk} was recomputed"
+    config = yaml.safe_load((ROOT / "config" / "ci.yaml").read_text())
+    for name in config["studies"]:
+        xr.testing.assert_identical(xr.load_dataset(tmp_path / "results" / f"{name}.nc"),
+                                    xr.load_dataset(workdir / "results" / f"{name}.nc"))
+    for figure in config["figures"]:
+        for ext in ("png", "pdf"):
+            path = Path("reports") / "figures" / f"{figure}.{ext}"
+            assert (tmp_path / path).read_bytes() == (workdir / path).read_bytes(), path
+    for page in ("index.html", "table1.md"):
+        assert (tmp_path / "reports" / page).read_bytes() == (
+            workdir / "reports" / page).read_bytes()
