@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: test lint figures baselines bench clean
+.PHONY: test test-cluster lint figures baselines bench clean
 
 $(STAMP): pyproject.toml constraints.txt
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 11) and "Python >= 3.11 is required")'
@@ -20,9 +20,15 @@ lint: $(STAMP)
 test: lint
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest
 
+# config/ci.yaml through the Slurm executor (profiles/slurm) on a single-node Slurm cluster
+# started on this machine, compared with the baselines (docs/cluster.md).  Needs root:
+# installs slurm-wlm and munge from Debian's packages if missing.
+test-cluster: $(STAMP)
+	bash tests/cluster/run_cluster_test.sh
+
 # The whole pipeline (config/config.yaml): studies -> results/, figures -> reports/figures/.
 figures: $(STAMP)
-	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores all
+	OPENBLAS_NUM_THREADS=1 PATH="$(CURDIR)/$(BIN):$$PATH" workflow/run --cores all
 
 # Regenerate tests/baselines/ (CI regression data and figures) after a reviewed change.
 baselines: $(STAMP)

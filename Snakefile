@@ -34,6 +34,9 @@ wildcard_constraints:
     chunk="[0-9]+",
     figure="[^/]+",
 
+# On a cluster (profiles/slurm) only the solves are submitted; the rest is quick.
+localrules: gather, figure, table1, report, all
+
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/solve.smk"
