@@ -159,3 +159,16 @@ def test_a_point_that_does_not_converge_is_flagged_and_logged(monkeypatch, caplo
     assert np.isfinite(ds["flutter_speed"]).all()
     assert [r.getMessage().endswith("(wing.sweep = 0.0): not converged")
             for r in caplog.records] == [True]
+
+
+def test_point_check_can_be_skipped_for_cluster_job_steps():
+    """The pipeline's main process checks every point; a cluster job step, which re-reads
+    the config, may skip it (check_points=False) but still checks the study's keys."""
+    cfg = {"analysis": "modes", "base": goland_dict(), "axes": {"wing.sweep": [0.0, 95.0]}}
+    with pytest.raises(wingstore.CaseError, match="wing.sweep = 95.0"):
+        Study.from_config("s", cfg)
+    study = Study.from_config("s", cfg, check_points=False)
+    with pytest.raises(wingstore.CaseError, match="wing.sweep = 95"):
+        study.cases()
+    with pytest.raises(wingstore.CaseError, match="studies.s.analysis"):
+        Study.from_config("s", {**cfg, "analysis": "flutterr"}, check_points=False)

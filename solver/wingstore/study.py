@@ -134,8 +134,13 @@ class Study:
     chunk_size: int | None = None
 
     @classmethod
-    def from_config(cls, name: str, config: Mapping[str, Any]) -> Study:
-        """Check a study's configuration; errors name ``studies.<name>.<key>``."""
+    def from_config(cls, name: str, config: Mapping[str, Any],
+                    check_points: bool = True) -> Study:
+        """Check a study's configuration; errors name ``studies.<name>.<key>``.
+
+        ``check_points=False`` skips the point-by-point check (about 0.1 ms a point), for
+        a cluster job step whose main process has already made it.
+        """
         where = f"studies.{name}"
         if not isinstance(config, Mapping):
             raise CaseError(f"{where}: must be a mapping with analysis, base, axes, options")
@@ -169,7 +174,8 @@ class Study:
             _check_option(f"{where}.options.{key}", key, value)
             options[key] = value
         study = cls(name, analysis, base, axes, options, chunk)
-        study.cases()  # every point valid before anything runs
+        if check_points:
+            study.cases()  # every point valid before anything runs
         return study
 
     @property

@@ -8,7 +8,9 @@ from wingstore.pipeline_config import check_outputs
 from wingstore.study import Study
 
 try:
-    STUDIES = {name: Study.from_config(name, cfg) for name, cfg in config["studies"].items()}
+    # A cluster job step re-reads this file: its main process has checked every point.
+    STUDIES = {name: Study.from_config(name, cfg, check_points=workflow.is_main_process)
+               for name, cfg in config["studies"].items()}
     check_outputs(config["figures"], STUDIES)
 except CaseError as exc:
     sys.exit(f"wingstore: error: {exc}")
