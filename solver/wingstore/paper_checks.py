@@ -55,9 +55,9 @@ EXPLANATIONS = {
           "(docs/validation_tables.md, table f). The stand-in is not the real tip-weight "
           "wing either (benchmarks.md section 2). We do not tune t/c to meet 12 %.",
     "5c": "Near mu_T = 0.05 the Goland wing's 2nd bending and 2nd torsion modes veer "
-          "(docs/validation.md section 7), so at mu_T = 0 the branch that is 2nd bending "
-          "with the store at the root is not the one it is for mu_T >= 0.1; the peak moves "
-          "outboard over mu_T >= 0.1 on this 0.05-wide grid.",
+          "(tests/test_trends_static_vibration.py, item 5), so at mu_T = 0 the branch that "
+          "is 2nd bending with the store at the root is not the one it is for mu_T >= 0.1; "
+          "the peak moves outboard over mu_T >= 0.1 on this 0.05-wide grid.",
     "8a": "The paper does not give the store's chordwise c.g. or inertia; whether a store "
           "raises or lowers V_F depends on them (Runyan & Sewall, NACA TN-1594). With our "
           "choice (c.g. 0.3 c aft of the elastic axis, K = 0.1 c) the store lowers V_F at "
