@@ -165,10 +165,10 @@ def test_point_check_can_be_skipped_for_cluster_job_steps():
     """The pipeline's main process checks every point; a cluster job step, which re-reads
     the config, may skip it (check_points=False) but still checks the study's keys."""
     cfg = {"analysis": "modes", "base": goland_dict(), "axes": {"wing.sweep": [0.0, 95.0]}}
-    with pytest.raises(wingstore.CaseError, match="wing.sweep = 95.0"):
+    with pytest.raises(wingstore.CaseError, match=r"wing\.sweep = 95\.0"):
         Study.from_config("s", cfg)
     study = Study.from_config("s", cfg, check_points=False)
-    with pytest.raises(wingstore.CaseError, match="wing.sweep = 95"):
+    with pytest.raises(wingstore.CaseError, match=r"wing\.sweep = 95"):
         study.cases()
-    with pytest.raises(wingstore.CaseError, match="studies.s.analysis"):
+    with pytest.raises(wingstore.CaseError, match=r"studies\.s\.analysis"):
         Study.from_config("s", {**cfg, "analysis": "flutterr"}, check_points=False)
