@@ -227,18 +227,24 @@ def lowest(raw: dict[str, Any], count: int = 3) -> np.ndarray:
     return f
 
 
+def assert_lowest_move(change: tuple[str, dict, dict], sign: float) -> None:
+    """The three lowest frequencies of the changed case move only in the direction
+    ``sign`` (+1 up, -1 down) against the original, to roundoff_tol."""
+    kind, raw, new = change
+    event(kind)
+    before, after = lowest(raw), lowest(new)
+    note(f"{kind}: {before} Hz -> {after} Hz")
+    k = min(before.size, after.size)
+    assert np.all(sign * (after[:k] - before[:k]) >= -roundoff_tol(before[:k]) * before[:k])
+
+
 @MODES_SETTINGS
 @given(heavier())
 def test_adding_mass_never_raises_natural_frequencies(change):
     """Rayleigh quotient w^2 = x^T K x / x^T M x: a positive semidefinite addition to M
     lowers it for every x, so (min-max, Courant-Fischer) the first and every k-th natural
     frequency can only fall.  Checked for the three lowest modes (tolerance: roundoff_tol)."""
-    kind, raw, new = change
-    event(kind)
-    before, after = lowest(raw), lowest(new)
-    note(f"{kind}: {before} Hz -> {after} Hz")
-    k = min(before.size, after.size)
-    assert np.all(after[:k] <= before[:k] * (1 + roundoff_tol(before[:k])))
+    assert_lowest_move(change, sign=-1.0)
 
 
 @MODES_SETTINGS
@@ -247,12 +253,7 @@ def test_adding_stiffness_never_lowers_natural_frequencies(change):
     """Rayleigh quotient w^2 = x^T K x / x^T M x: a positive semidefinite addition to K
     raises it for every x, so (min-max, Courant-Fischer) the first and every k-th natural
     frequency can only rise.  Checked for the three lowest modes (tolerance: roundoff_tol)."""
-    kind, raw, new = change
-    event(kind)
-    before, after = lowest(raw), lowest(new)
-    note(f"{kind}: {before} Hz -> {after} Hz")
-    k = min(before.size, after.size)
-    assert np.all(after[:k] >= before[:k] * (1 - roundoff_tol(before[:k])))
+    assert_lowest_move(change, sign=1.0)
 
 
 @FLUTTER_SETTINGS
