@@ -72,6 +72,11 @@ EXPLANATIONS = {
 }
 
 
+def _never_rises(da: xr.DataArray, dim: str) -> bool:
+    """No step along ``dim`` rises by more than roundoff (1e-9 of the largest value)."""
+    return bool((da.diff(dim) <= 1e-9 * da.max()).all())
+
+
 def _critical(ds: xr.Dataset, var: str) -> xr.DataArray:
     """``var`` where flutter is the critical instability and the point converged."""
     return ds[var].where(ds["status"] == STATUS["converged"])
@@ -145,7 +150,7 @@ def _item4(data: Datasets) -> tuple[str, bool]:
 def _item5a(data: Datasets) -> tuple[str, bool]:
     ds = data["fig07_store_mass"]
     f = ds["frequency"].isel(mode=slice(0, 4))
-    falls = bool((f.diff("stores[0].mass_ratio") <= 1e-9 * f.max()).all())
+    falls = _never_rises(f, "stores[0].mass_ratio")
     drop = 100.0 * float((1.0 - f.isel({"stores[0].mass_ratio": -1})
                           / f.isel({"stores[0].mass_ratio": 0})).max())
     return (f"Fig. 7: the four lowest frequencies never rise with mu_w: {falls} (largest drop "
@@ -155,7 +160,7 @@ def _item5a(data: Datasets) -> tuple[str, bool]:
 def _item5b(data: Datasets) -> tuple[str, bool]:
     ds = data["fig08_tip_mass_and_store_position"]
     f1 = ds["frequency"].isel(mode=0)
-    falls = bool((f1.diff("stores[0].position") <= 1e-9 * f1.max()).all())
+    falls = _never_rises(f1, "stores[0].position")
     return f"Fig. 8: the 1st frequency never rises as the store moves outboard: {falls}", falls
 
 
@@ -261,7 +266,7 @@ def _item9b(data: Datasets) -> tuple[str, bool]:
 
 def _item9c(data: Datasets) -> tuple[str, bool]:
     f = data["fig13_14_store_position"]["flutter_frequency"]
-    falls = bool((f.diff("stores[0].position") <= 1e-9 * f.max()).all())
+    falls = _never_rises(f, "stores[0].position")
     tip = 100.0 * float((1.0 - f.isel({"stores[0].position": -1})
                          / f.isel({"stores[0].position": 0})).min())
     return (f"f_F never rises as the store moves outboard: {falls} (at the tip it is at least "

@@ -16,12 +16,9 @@ __all__ = ["report_html"]
 
 
 def _markdown_table(lines: list[str]) -> str:
-    rows = [[html.escape(c.strip()).replace("**", "") for c in line.strip("|").split("|")]
+    rows = [[c.strip().replace("**", "") for c in line.strip("|").split("|")]
             for line in lines if not set(line.replace("|", "").strip()) <= {"-"}]
-    head, body = rows[0], rows[1:]
-    return ("<table><tr>" + "".join(f"<th>{c}</th>" for c in head) + "</tr>"
-            + "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in body)
-            + "</table>")
+    return _rows(rows[0], rows[1:])
 
 
 def markdown_to_html(text: str) -> str:
