@@ -166,6 +166,21 @@ def test_explicit_mirror_equals_full_span_lattice_panelaero_symmetry_does_not(kb
     assert error <= 1e-12 * abs(want) if kb == 0.0 else error > 0.1 * abs(want)
 
 
+def test_symmetric_aic_is_the_right_rows_of_the_whole_mirrored_lattice():
+    """_symmetric_aic's two n-box grids give A_RR + A_RL of the whole 2n-box lattice
+    (panelaero on the right half and its mirror image together), to the bit: swept, so
+    the mirror image's boxes differ from the right half's, and at Mach 0.5, where
+    panelaero scales the x of receivers and senders alike."""
+    planform, mesh = dlm.Planform(6.096, 1.8288, 30.0), dlm.Mesh.uniform(3, 8, 0.5)
+    corners = dlm.lattice(planform, mesh)
+    n = corners.shape[0]
+    for kappa in (0.0, 0.4):
+        whole = dlm._aic(dlm.aerogrid(np.concatenate([corners, dlm._mirror(corners)])),
+                         mesh.mach, kappa)
+        np.testing.assert_array_equal(dlm._symmetric_aic(planform, mesh, kappa),
+                                      whole[:n, :n] + whole[:n, n:])
+
+
 def test_panelaero_xz_symmetry_root_cause():
     """Both faults of panelaero's xz_symmetry for the DLM, each shown by fixing it:
     VLM.mirror_aerogrid_xz puts the right half's 'offset_k' (1/2 chord) into
@@ -244,8 +259,9 @@ def test_influence_matrices_cached_per_planform_mesh_mach_and_k(tmp_path, monkey
     serves a new process's memory from disk, a damaged file is computed again, and a
     folder that cannot be written only costs the time."""
     calls = []
-    aic = dlm._aic
-    monkeypatch.setattr(dlm, "_aic", lambda *a: calls.append(a[1:]) or aic(*a))
+    aic = dlm._symmetric_aic
+    monkeypatch.setattr(dlm, "_symmetric_aic",
+                        lambda *a: calls.append((a[1].mach, a[2])) or aic(*a))
     monkeypatch.setenv(dlm.CACHE_ENV, str(tmp_path))
     dlm.symmetric_qjj.cache_clear()
     first = dlm_dict(2, 6)

@@ -167,6 +167,23 @@ def _aic(grid: dict, mach: float, kappa: float) -> np.ndarray:
     return a
 
 
+def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
+    """A_RR + A_RL (n, n) of the full-span lattice (theory.md Eq. T7b.4): the right half's
+    collocation points, loaded by the right half and by its mirror image.
+
+    panelaero's calc_Ajj takes the receiving points ('offset_j') and their normals ('N')
+    from the rows of its grid and everything else from the sending boxes, pair by pair; so
+    the mirror image's boxes with the right half's receiving points give A_RL.  Two grids
+    of n boxes are n^2 kernel pairs each, against the (2n)^2 of the whole lattice (whose
+    right rows these are, to the bit: tests/test_dlm.py), about 3 times faster.  The
+    lattice is planar, so the relative dihedral that calc_Ajj forms from the sending boxes
+    alone is zero, as it is in the whole lattice."""
+    corners = lattice(planform, mesh)
+    right = aerogrid(corners)
+    cross = {**aerogrid(_mirror(corners)), "offset_j": right["offset_j"], "N": right["N"]}
+    return _aic(right, mesh.mach, kappa) + _aic(cross, mesh.mach, kappa)
+
+
 #: SHA-256 of this module's source: the on-disk cache holds matrices of this lattice code.
 _SOURCE = hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
 
@@ -195,9 +212,7 @@ def symmetric_qjj(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
     n = mesh.boxes
     q = _load(path, n) if path is not None else None
     if q is None:
-        corners = lattice(planform, mesh)
-        a = _aic(aerogrid(np.concatenate([corners, _mirror(corners)])), mesh.mach, kappa)
-        q = -np.linalg.inv(a[:n, :n] + a[:n, n:])
+        q = -np.linalg.inv(_symmetric_aic(planform, mesh, kappa))
         if path is not None:
             _save(path, q)
     q.flags.writeable = False
