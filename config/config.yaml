@@ -8,11 +8,13 @@
 # YAML note: Snakemake reads this file as YAML 1.1, so write exponents with a sign
 # (9.77e+6, not 9.77e6).
 
-# Points per solve job.  Flutter takes about 25 ms a point in a chunk (docs/scaling.md);
-# the cheap analyses (modes, static, divergence: a few ms a point) set their own
-# chunk_size so that one job does a whole study and job start-up (about 1.5 s) does not
-# dominate.
-chunk_size: 20
+# Points per solve job.  A job's start-up (Python, numpy, scipy, xarray: about 1 s) is
+# paid per job, and a flutter point takes about 25 ms in a chunk (docs/scaling.md), so a
+# chunk of 200 flutter points is about 5 s of work: most studies are one job, and the 29
+# studies keep two cores busy side by side.  Studies whose points cost much more set
+# their own (the meeting searches, the doublet-lattice sweep).  On a cluster, larger
+# chunks still (docs/scaling.md).
+chunk_size: 200
 
 # CHOICE: the paper's AR 6.16 tip-weight wing (Goland & Luke 1948) has no public data
 # (docs/validation.md section 2).  STAND-IN: the Goland wing with semispan 5.633 m
@@ -171,6 +173,7 @@ studies:
     options: {divergence: static, sweep_range: [-65, -25]}
   fig11_12_sweep_dlm:
     analysis: flutter
+    chunk_size: 20  # 5 sweeps a job (3 jobs): a planform's lattice costs about 3 s
     base:
       <<: *goland_store
       aero: {unsteady: dlm}

@@ -34,12 +34,12 @@ set-threads:
   table1: 1
   report: 1
 set-resources:
-  # One chunk is chunk_size points (config.yaml: 20).  The slowest points, flutter and vg,
-  # take 0.08 and 0.14 s each on one core here (docs/scaling.md), so such a chunk runs in
-  # seconds; 30 minutes leaves room for slower nodes and chunks of thousands of points
-  # (runtime >= 2 x chunk_size x seconds per point).  Memory: the job step's Snakemake
-  # (0.21 GB) plus the step that solves a chunk (Snakemake and the solver, 0.35 GB)
-  # peaked at 0.56 GB per job in make test-cluster; 1.5 GB leaves a margin.
+  # One chunk is chunk_size points (config.yaml: 200).  The slowest points, flutter and vg,
+  # take about 0.025 and 0.04 s each in a chunk on one core here (docs/scaling.md), so
+  # such a chunk runs in seconds; 30 minutes leaves room for slower nodes and chunks of
+  # thousands of points (runtime >= 2 x chunk_size x seconds per point).  Memory: the job
+  # step's Snakemake (0.21 GB) plus the step that solves a chunk (Snakemake and the
+  # solver, 0.35 GB) peaked at 0.56 GB per job in make test-cluster; 1.5 GB leaves a margin.
   solve_chunk:
     mem_mb: 1500
     runtime: 30
