@@ -15,8 +15,8 @@ import pytest
 import xarray as xr
 
 import wingstore
-import wingstore.study.analyses as analyses
 from tests.conftest import goland_dict
+from wingstore import flutter_solver, meeting, static, vibration
 from wingstore.study import ANALYSES, STATUS, Study, gather
 
 
@@ -199,7 +199,7 @@ def test_fewer_modes_than_asked_for_are_not_found():
 def test_a_nan_result_of_a_converged_point_is_a_failure(monkeypatch, caplog):
     """A solver that returns NaN where a number is due (issue 11: such a static point was
     marked converged) makes the point ``failed``, with the reason in the log."""
-    real = analyses.static_response
+    real = static.static_response
 
     def nan_at_2(case, **kwargs):
         result = real(case, **kwargs)
@@ -207,7 +207,7 @@ def test_a_nan_result_of_a_converged_point_is_a_failure(monkeypatch, caplog):
             result = dataclasses.replace(result, theta_eff_ratio=result.theta_eff_ratio * np.nan)
         return result
 
-    monkeypatch.setattr(analyses, "static_response", nan_at_2)
+    monkeypatch.setattr(static, "static_response", nan_at_2)
     study = Study.from_config("s", {"analysis": "static", "base": goland_dict(),
                                     "axes": {"static.rigid_angle": [2.0, 1.0]}})
     with caplog.at_level("WARNING", logger="wingstore.study"):
@@ -238,19 +238,23 @@ def test_a_full_disk_is_one_line_and_leaves_no_temporary_file(tmp_path, monkeypa
 def test_a_failing_point_is_flagged_and_the_rest_finishes(analysis, monkeypatch, caplog):
     """One point whose solver raises gets status ``failed``, NaN values and a logged
     warning naming it; the other points are the direct results."""
-    solver = {"modes": "modes", "divergence": "divergence", "static": "static_response",
-              "flutter": "flutter", "vg": "vg", "meeting": "meeting"}[analysis]
-    real = getattr(analyses, solver)
+    module, solver = {"modes": (vibration, "modes"), "divergence": (static, "divergence"),
+                      "static": (static, "static_response"),
+                      "flutter": (flutter_solver, "flutter_batch"),
+                      "vg": (flutter_solver, "vg_batch"),  # (flutter and vg call the batch)
+                      "meeting": (meeting, "meeting")}[analysis]
+    real = getattr(module, solver)
 
-    def fails_for_rigid_angle_2(case, *args, **kwargs):
+    def raise_at_2(case):
         if case.static.rigid_angle == 2.0:
             raise np.linalg.LinAlgError("singular matrix")
-        return real(case, *args, **kwargs)
 
-    monkeypatch.setattr(analyses, solver, fails_for_rigid_angle_2)
-    if solver in ("flutter", "vg"):  # the batched solver: the same points through the patch
-        monkeypatch.setattr(analyses, f"{solver}_batch", lambda cases, *a: [
-            fails_for_rigid_angle_2(c, *a) for c in cases])
+    if solver.endswith("_batch"):
+        monkeypatch.setattr(module, solver, lambda cases, *a: [
+            raise_at_2(c) or real([c], *a)[0] for c in cases])
+    else:
+        monkeypatch.setattr(module, solver,
+                            lambda case, *a, **k: raise_at_2(case) or real(case, *a, **k))
     options = {"vg": {"speeds": {"start": 50, "stop": 150, "num": 3}, "roots": 2},
                "meeting": {"sweep_range": [-50, -35]}}
     cfg = {"analysis": analysis, "base": goland_dict(),
@@ -277,15 +281,10 @@ def test_a_failing_point_is_flagged_and_the_rest_finishes(analysis, monkeypatch,
 def test_a_point_that_does_not_converge_is_flagged_and_logged(monkeypatch, caplog):
     """A flutter search that reports ``converged=False`` gives status ``not_converged``
     and a warning in the log; the sweep goes on."""
-    real = analyses.flutter
-
-    def unconverged_at_0(case, **kwargs):
-        result = real(case, **kwargs)
-        return dataclasses.replace(result, converged=case.wing.sweep != 0.0)
-
-    monkeypatch.setattr(analyses, "flutter", unconverged_at_0)
-    monkeypatch.setattr(analyses, "flutter_batch", lambda cases, max_speed: [
-        unconverged_at_0(c, max_speed=max_speed) for c in cases])
+    real = flutter_solver.flutter_batch  # (flutter calls it)
+    monkeypatch.setattr(flutter_solver, "flutter_batch", lambda cases, max_speed: [
+        dataclasses.replace(f, converged=c.wing.sweep != 0.0)
+        for c, f in zip(cases, real(cases, max_speed), strict=True)])
     study = Study.from_config("loose", {"analysis": "flutter", "base": goland_dict(),
                                         "axes": {"wing.sweep": [0.0, 10.0]}})
     with caplog.at_level("WARNING", logger="wingstore.study"):

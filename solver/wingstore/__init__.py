@@ -11,14 +11,28 @@ Examples
 [7.66, 15.23]
 """
 
+from importlib import import_module
 from importlib.metadata import PackageNotFoundError, version
 
 from .case import Case, CaseError, Store, load_case
 from .cases import goland_case
-from .flutter_solver import VG, Crossing, Flutter, flutter, vg
-from .static import Divergence, StaticResponse, divergence, static_response
-from .structure import EquivalentPlate, Galerkin, equivalent_plate
-from .vibration import Modes, modes
+
+# The solvers (and scipy, panelaero) are imported on first use: reading and checking a
+# config, the Snakefile's part in every run, needs only .case.
+_LAZY = {
+    "flutter_solver": ("VG", "Crossing", "Flutter", "flutter", "vg"),
+    "static": ("Divergence", "StaticResponse", "divergence", "static_response"),
+    "structure": ("EquivalentPlate", "Galerkin", "equivalent_plate"),
+    "vibration": ("Modes", "modes"),
+}
+_HOME = {name: module for module, names in _LAZY.items() for name in names}
+
+
+def __getattr__(name: str):
+    if name in _HOME:
+        return getattr(import_module(f".{_HOME[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 try:
     __version__ = version("wingstore")

@@ -304,6 +304,11 @@ def _check_mapping(path: str, raw: Any, spec: Mapping[str, Any]) -> dict[str, An
 #: as (2 n)^2, about 1.5 GB at this limit (16 x 48 = 768 boxes: 190 s a planform).
 MAX_BOXES = 1024
 
+#: Default top of the speed range searched for flutter, m/s (wingstore.flutter and the
+#: analyses' max_speed option; here, with the input's limits, so that checking a config
+#: does not import the solvers).
+DEFAULT_MAX_SPEED = 500.0
+
 #: Smallest positive R = E/G'.  Below R (t/c)^2 = 1e-8 the stiffness matrix loses
 #: digits (the Goland first frequency jitters by 1e-6 there, and modes() fails near
 #: 1e-14); with R >= 0.01 and t/c >= 0.01 it stays >= 1e-6.  R = 0.01 already differs

@@ -23,7 +23,7 @@ import scipy.linalg
 import scipy.optimize
 
 from .aero import aerodynamics
-from .case import Case, CaseError, load_case
+from .case import DEFAULT_MAX_SPEED, Case, CaseError, load_case
 from .static import divergence
 from .structure import Galerkin
 from .vibration import bending_stiffness, character, modes
@@ -31,8 +31,6 @@ from .vibration import bending_stiffness, character, modes
 __all__ = ["DEFAULT_MAX_SPEED", "VG", "Crossing", "Flutter", "flutter", "flutter_batch", "vg",
            "vg_batch"]
 
-#: Default top of the speed range searched for flutter, m/s.
-DEFAULT_MAX_SPEED = 500.0
 #: Smallest reduced frequency at which the aerodynamic matrices are evaluated: below it
 #: a root is static (divergence), and Im Q / w would grow like log k.
 K_MIN = 1e-4

@@ -10,15 +10,13 @@ import json
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from importlib import import_module
+from types import ModuleType
 from typing import Any
 
 import numpy as np
 
-from ..case import Case, CaseError
-from ..flutter_solver import DEFAULT_MAX_SPEED, flutter, flutter_batch, vg, vg_batch
-from ..meeting import meeting
-from ..static import RESPONSE_ETA, divergence, static_response
-from ..vibration import SHAPE_ETA, modes
+from ..case import DEFAULT_MAX_SPEED, Case, CaseError
 
 __all__ = ["ANALYSES", "DIMS", "STATUS", "Analysis", "Option", "Output", "axis_values"]
 
@@ -151,9 +149,10 @@ class Output:
 DIMS: dict[str, tuple[Callable[[Mapping[str, Any]], np.ndarray], dict[str, str]]] = {
     "mode": (lambda o: np.arange(1, o["count"] + 1),
              {"units": "1", "long_name": "natural mode number, ascending in frequency"}),
-    "span": (lambda o: SHAPE_ETA, {"units": "1", "long_name": "span station x2/l of the "
-                                   "mode shapes"}),
-    "eta": (lambda o: RESPONSE_ETA, {"units": "1", "long_name": "span station x2/l"}),
+    "span": (lambda o: _physics("vibration").SHAPE_ETA,
+             {"units": "1", "long_name": "span station x2/l of the mode shapes"}),
+    "eta": (lambda o: _physics("static").RESPONSE_ETA,
+            {"units": "1", "long_name": "span station x2/l"}),
     "speed": (lambda o: axis_values("options.speeds", o["speeds"]),
               {"units": "m s-1", "long_name": "flight speed V"}),
     "root": (lambda o: np.arange(1, o["roots"] + 1),
@@ -223,6 +222,12 @@ def _none(value: float | None) -> float:
     return np.nan if value is None else value
 
 
+def _physics(module: str) -> ModuleType:
+    """A solver module of the package, imported when a point is solved: checking a config
+    (the Snakefile's part in every run) needs none of them, nor scipy."""
+    return import_module(f"{__package__.rpartition('.')[0]}.{module}")
+
+
 def _padded(values: Any, size: int, fill: Any) -> np.ndarray:
     """The first ``size`` rows of ``values``, padded with ``fill`` to ``size`` rows."""
     values = np.asarray(values, dtype=object if isinstance(fill, str) else float)[:size]
@@ -233,8 +238,8 @@ def _padded(values: Any, size: int, fill: Any) -> np.ndarray:
 
 def _modes(case: Case, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]:
     count = options["count"]
-    m = modes(case, count=count)
-    shape = np.full((count, SHAPE_ETA.size), np.nan)
+    m = _physics("vibration").modes(case, count=count)
+    shape = np.full((count, _physics("vibration").SHAPE_ETA.size), np.nan)
     shape[: m.heave.shape[0]] = m.heave / (0.5 * case.wing.chord)
     return {"frequency": _padded(m.frequencies_hz, count, np.nan),
             "mode_label": _padded(m.labels, count, ""),
@@ -243,13 +248,13 @@ def _modes(case: Case, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]
 
 
 def _divergence(case: Case, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]:
-    d = divergence(case)
+    d = _physics("static").divergence(case)
     return ({"divergence_pressure": _none(d.pressure_pa), "divergence_speed": _none(d.speed_m_s)},
             "not_found" if d.pressure_pa is None else "converged")
 
 
 def _static(case: Case, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]:
-    r = static_response(case, pressure_ratio=options["pressure_ratio"])
+    r = _physics("static").static_response(case, pressure_ratio=options["pressure_ratio"])
     return {"theta_eff_ratio": r.theta_eff_ratio, "pressure": r.pressure_pa}, "converged"
 
 
@@ -263,13 +268,14 @@ def _flutter_values(f: Any) -> dict[str, Any]:
 
 
 def _flutter(case: Case, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]:
-    return _flutter_row(case, flutter(case, max_speed=options["max_speed"]))
+    solution = _physics("flutter_solver").flutter(case, max_speed=options["max_speed"])
+    return _flutter_row(case, solution)
 
 
 def _flutter_many(cases: Sequence[Case], options: Mapping[str, Any]
                   ) -> list[tuple[dict[str, Any], str]]:
-    return [_flutter_row(c, f) for c, f in
-            zip(cases, flutter_batch(cases, options["max_speed"]), strict=True)]
+    solutions = _physics("flutter_solver").flutter_batch(cases, options["max_speed"])
+    return [_flutter_row(c, f) for c, f in zip(cases, solutions, strict=True)]
 
 
 def _flutter_row(case: Case, f: Any) -> tuple[dict[str, Any], str]:
@@ -291,14 +297,15 @@ def _b_omega_alpha(case: Case) -> float:
 
 
 def _vg(case: Case, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]:
-    return _vg_row(case, vg(case, axis_values("options.speeds", options["speeds"])), options)
+    speeds = axis_values("options.speeds", options["speeds"])
+    return _vg_row(case, _physics("flutter_solver").vg(case, speeds), options)
 
 
 def _vg_many(cases: Sequence[Case], options: Mapping[str, Any]
              ) -> list[tuple[dict[str, Any], str]]:
     speeds = axis_values("options.speeds", options["speeds"])
     return [_vg_row(c, d, options) for c, d in
-            zip(cases, vg_batch(cases, speeds), strict=True)]
+            zip(cases, _physics("flutter_solver").vg_batch(cases, speeds), strict=True)]
 
 
 def _vg_row(case: Case, data: Any, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]:
@@ -314,7 +321,7 @@ def _vg_row(case: Case, data: Any, options: Mapping[str, Any]) -> tuple[dict[str
 
 
 def _meeting(case: Case, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]:
-    m = meeting(case, options["divergence"], tuple(options["sweep_range"]),
+    m = _physics("meeting").meeting(case, options["divergence"], tuple(options["sweep_range"]),
                 options["max_speed"])
     if m.sweep_deg is None:
         return {"meeting_sweep": np.nan, "meeting_speed": np.nan, "meeting_gap": np.nan,

@@ -12,8 +12,10 @@ from __future__ import annotations
 import os
 import shutil
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import xarray as xr
+if TYPE_CHECKING:  # imported where files are read: checking a config needs no xarray
+    import xarray as xr
 
 from .. import __version__
 from ..case import CaseError
@@ -80,6 +82,8 @@ def _reason(exc: Exception, path: Path) -> str:
 def read_result(path: str | Path, study: str, digest: str) -> xr.Dataset:
     """The dataset of ``path``, loaded, if it is the study ``study`` with definition
     ``digest``; otherwise a one-line CaseError (a corrupt file is deleted first)."""
+    import xarray as xr
+
     path = Path(path)
     try:
         ds = xr.load_dataset(path)

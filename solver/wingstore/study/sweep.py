@@ -30,10 +30,12 @@ import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import xarray as xr
+
+if TYPE_CHECKING:  # imported where datasets are made: checking a config needs no xarray
+    import xarray as xr
 
 from .. import __version__
 from ..case import Case, CaseError, did_you_mean, join_path, load_case, resolve_path, set_path
@@ -289,6 +291,8 @@ class Study:
                           else stacked.astype(float), _attrs(out))
         data["status"] = ("point", np.array([STATUS[s] for _, s in rows], dtype=np.int8),
                           _status_attrs())
+        import xarray as xr
+
         ds = xr.Dataset(data, coords={"point": np.arange(start, stop)})
         return _annotate(ds, self)
 
@@ -371,6 +375,8 @@ def gather(study: Study, chunks: Sequence[xr.Dataset]) -> xr.Dataset:
             raise CaseError(f"studies.{study.name}: a chunk was computed for "
                             f"{chunk.attrs.get('study_name', 'another study')!r} with another "
                             "definition; delete results/" + study.name + "/ and run again")
+    import xarray as xr
+
     ds = xr.concat(chunks, dim="point", data_vars="all", coords="minimal",
                    compat="override", combine_attrs="override").sortby("point")
     if not np.array_equal(ds["point"], np.arange(study.size)):
@@ -393,6 +399,7 @@ def mode_branch(ds: xr.Dataset, x: str, label: str) -> xr.DataArray:
 
     Examples
     --------
+    >>> import xarray as xr
     >>> ds = xr.Dataset({"frequency": (("R", "mode"), [[1.0, 2.0], [1.5, 1.8]]),
     ...                  "mode_label": (("R", "mode"), [["a", "b"], ["b", "a"]])})
     >>> mode_branch(ds, "R", "b").values.tolist()
