@@ -3,7 +3,8 @@
 For each half-wing lattice (chordwise x spanwise boxes, box aspect ratio 1.11 on the
 Goland planform; ``aero.panels_chordwise``, ``aero.panels_spanwise``) one row: the
 steady lift slope of the wing; the time of one symmetric influence matrix Q_sym(k)
-(VLM + DLM of the mirrored full-span lattice and its n x n inverse, k b = 0.5); the
+(VLM + DLM of the half wing on itself and on its mirror image, and the n x n inverse,
+k b = 0.5); the
 time of the modal table (len(dlm.K_GRID) reduced frequencies: the one-off cost of a
 planform and lattice); the flutter speed, frequency and reduced frequency at rho =
 1.02 (SHARPy's density) and 1.225 kg/m^3 (p-k, max speed 400 m/s, n = 7, every root
@@ -18,7 +19,7 @@ shared):
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/dlm_convergence.py [NxM ...]
 
-Default lattices: 4x12 6x18 8x24 10x30 12x36 16x48 (the last takes about 4 minutes).
+Default lattices: 4x12 6x18 8x24 10x30 12x36 16x48 (about 2 minutes in all).
 """
 
 from __future__ import annotations

@@ -35,7 +35,7 @@ chunk_size: 200
 # lifting-surface aerodynamics of docs/theory.md section 7b beside the paper's strip
 # theory) use 8 x 24 boxes on the half wing, Mach 0: box aspect ratio 1.1 on the Goland
 # wing, 0.9 % below 16 x 48 in V_F (docs/validation.md section 12).  The lattice is an
-# axis of one value, so that config/ci.yaml can coarsen it.  A lattice costs about 5.5 s
+# axis of one value, so that config/ci.yaml can coarsen it.  A lattice costs about 3 s
 # per planform and every sweep angle is one, so the DLM sweep study takes 10 deg steps;
 # the pipeline shares the lattices between jobs in cache/dlm (WINGSTORE_DLM_CACHE).
 
