@@ -11,9 +11,9 @@
 # Points per solve job.  A job's start-up (Python, numpy, scipy, xarray: about 1 s) is
 # paid per job, and a flutter point takes about 25 ms in a chunk (docs/scaling.md), so a
 # chunk of 200 flutter points is about 5 s of work: most studies are one job, and the 29
-# studies keep two cores busy side by side.  Studies whose points cost much more set
-# their own (the meeting searches, the doublet-lattice sweep).  On a cluster, larger
-# chunks still (docs/scaling.md).
+# studies keep two cores busy side by side; a meeting point (a search over the sweep, solved
+# side by side with the chunk's other points) is about 0.5 s.  The doublet-lattice sweep
+# sets its own.  On a cluster, larger chunks still (docs/scaling.md).
 chunk_size: 200
 
 # CHOICE: the paper's AR 6.16 tip-weight wing (Goland & Luke 1948) has no public data
@@ -157,7 +157,6 @@ studies:
       wing.shear_ratio: [0, 100]
   fig11_meeting:
     analysis: meeting
-    chunk_size: 4
     base: *goland_store
     axes:
       stores[0].mass_ratio: [0.0, 0.7]
@@ -165,7 +164,6 @@ studies:
     options: {divergence: dynamic, sweep_range: [-65, -25]}
   fig11_meeting_static:
     analysis: meeting
-    chunk_size: 4
     base: *goland_store
     axes:
       stores[0].mass_ratio: [0.0, 0.7]
@@ -290,7 +288,6 @@ studies:
       aero.strip_theory: [bcg, bcg-no-moment, circulatory, full]
   claim_8b_dynamic:
     analysis: meeting
-    chunk_size: 4
     base: *goland_store
     axes:
       aero.strip_theory: [bcg, bcg-no-moment, circulatory, full]
@@ -299,7 +296,6 @@ studies:
     options: {divergence: dynamic, sweep_range: [-65, -25]}
   claim_8b_static:
     analysis: meeting
-    chunk_size: 4
     base: *goland_store
     axes:
       aero.strip_theory: [bcg, bcg-no-moment, circulatory, full]

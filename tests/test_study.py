@@ -102,6 +102,19 @@ def test_meeting_study_finds_where_flutter_meets_divergence():
     assert aft.flutter_speed_m_s < aft.divergence_speed_m_s
 
 
+def test_meeting_batch_gives_the_single_case_answers():
+    """Searches side by side (one flutter_batch a round) give each case's own meeting, to
+    the last bit: searches of different lengths (another store, the static divergence
+    speed) and one that ends after its scan (no meeting in the range)."""
+    cases = [goland_dict(), goland_dict(stores=[{"mass_ratio": 0.7, "position": 0.5,
+                                                 "offset": 0.3, "gyration": 0.1}]),
+             goland_dict(aero={"strip_theory": "full"})]
+    for kind, span in (("dynamic", (-60.0, -30.0)), ("static", (-20.0, -10.0))):
+        together = meeting.meeting_batch(cases, kind, span)
+        assert together == [meeting.meeting(c, kind, span) for c in cases]
+        assert all((m.sweep_deg is None) == (kind == "static") for m in together)
+
+
 @pytest.mark.parametrize(("config", "message"), [
     ({"analysis": "flutterr"}, "studies.bad.analysis = 'flutterr': must be one of"),
     ({"analysis": "modes", "axes": {"wing.sweepp": [1.0]}}, "did you mean 'sweep'"),
@@ -241,8 +254,8 @@ def test_a_failing_point_is_flagged_and_the_rest_finishes(analysis, monkeypatch,
     module, solver = {"modes": (vibration, "modes"), "divergence": (static, "divergence"),
                       "static": (static, "static_response"),
                       "flutter": (flutter_solver, "flutter_batch"),
-                      "vg": (flutter_solver, "vg_batch"),  # (flutter and vg call the batch)
-                      "meeting": (meeting, "meeting")}[analysis]
+                      "vg": (flutter_solver, "vg_batch"),  # (the single ones call the batch)
+                      "meeting": (meeting, "meeting_batch")}[analysis]
     real = getattr(module, solver)
 
     def raise_at_2(case):

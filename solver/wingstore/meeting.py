@@ -12,6 +12,9 @@ from __future__ import annotations
 
 import itertools
 import math
+import threading
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Literal
 
@@ -22,7 +25,7 @@ from .case import Case, CaseError, load_case
 from .flutter_solver import Flutter, flutter_batch
 from .static import divergence as static_divergence
 
-__all__ = ["DivergenceKind", "Meeting", "meeting"]
+__all__ = ["DivergenceKind", "Meeting", "meeting", "meeting_batch"]
 
 DivergenceKind = Literal["dynamic", "static"]
 
@@ -72,18 +75,91 @@ def meeting(case: Case | dict, divergence: DivergenceKind = "dynamic",
     >>> round(m.sweep_deg, 1), m.gap < 1e-3
     (-42.7, True)
     """
-    case = load_case(case)
+    return meeting_batch([case], divergence, sweep_range, max_speed)[0]
+
+
+def meeting_batch(cases: Sequence[Case | dict], divergence: DivergenceKind = "dynamic",
+                  sweep_range: tuple[float, float] = (-70.0, 0.0),
+                  max_speed: float = 1000.0) -> list[Meeting]:
+    """:func:`meeting` of many cases, their searches side by side: every round of flutter
+    solutions they ask for (each case's scan, then each step of its Brent search) is one
+    :func:`~wingstore.flutter_solver.flutter_batch`.  The same answers, point by point
+    (flutter_batch's answers are those of the cases alone, to the bit).
+
+    Each search runs scipy's ``brentq`` in a thread of its own, only so that it can wait
+    for the others' requests (:class:`_Lockstep`); the solving is done one batch at a time.
+    """
+    cases = [load_case(c) for c in cases]
     lo, hi = sweep_range
     if not (-90.0 < lo < hi < 90.0):
         raise CaseError(f"sweep_range = {list(sweep_range)!r}: must be [lo, hi] with "
                         "-90 < lo < hi < 90 (deg)")
+    if len(cases) == 1:
+        return [_search(cases[0], divergence, lo, hi, lambda at: flutter_batch(at, max_speed))]
+    lockstep = _Lockstep(len(cases), max_speed)
+
+    def search(case: Case) -> Meeting:
+        try:
+            return _search(case, divergence, lo, hi, lockstep)
+        finally:
+            lockstep.leave()
+
+    with ThreadPoolExecutor(max_workers=len(cases)) as pool:
+        return list(pool.map(search, cases))
+
+
+class _Lockstep:
+    """Flutter solutions for searches running side by side: a search's request waits
+    until every search still running has made one (or ended), and then one flutter_batch
+    serves them all.  A batch that raises raises in every search that asked."""
+
+    def __init__(self, searches: int, max_speed: float):
+        self.running = searches
+        self.max_speed = max_speed
+        self.waiting: list[tuple[list[Case], list]] = []  # (cases, the box for the answer)
+        self.ready = threading.Condition()
+
+    def __call__(self, cases: list[Case]) -> list[Flutter]:
+        box: list = []
+        with self.ready:
+            self.waiting.append((cases, box))
+            self._serve_if_all_asked()
+            self.ready.wait_for(lambda: bool(box))
+        if isinstance(box[0], BaseException):
+            raise box[0]
+        return box[0]
+
+    def leave(self) -> None:
+        with self.ready:
+            self.running -= 1
+            self._serve_if_all_asked()
+
+    def _serve_if_all_asked(self) -> None:
+        if not self.waiting or len(self.waiting) < self.running:
+            return
+        every = [c for cases, _ in self.waiting for c in cases]
+        try:
+            solved: list | BaseException = flutter_batch(every, self.max_speed)
+        except Exception as exc:  # every search that asked gets it
+            solved = exc
+        start = 0
+        for cases, box in self.waiting:
+            box.append(solved if isinstance(solved, BaseException)
+                       else solved[start : start + len(cases)])
+            start += len(cases)
+        self.waiting = []
+        self.ready.notify_all()
+
+
+def _search(case: Case, divergence: DivergenceKind, lo: float, hi: float,
+            solve_all: Callable[[list[Case]], list[Flutter]]) -> Meeting:
+    """One case's meeting (:func:`meeting`), its flutter solutions from ``solve_all``."""
     solved: dict[float, tuple[float, Flutter, float | None]] = {}
 
     def solve(sweeps: list[float]) -> None:
         """V_F - V_D at each sweep, m/s (signed infinities where one is missing)."""
         cases = [case.replace("wing.sweep", float(s)) for s in sweeps]
-        for sweep, at, solution in zip(sweeps, cases, flutter_batch(cases, max_speed),
-                                       strict=True):
+        for sweep, at, solution in zip(sweeps, cases, solve_all(cases), strict=True):
             v_d = _divergence_speed(at, solution, divergence)
             v_f = solution.flutter_speed_m_s
             value = (math.inf if v_f is None else v_f) - (math.inf if v_d is None else v_d)

@@ -321,8 +321,18 @@ def _vg_row(case: Case, data: Any, options: Mapping[str, Any]) -> tuple[dict[str
 
 
 def _meeting(case: Case, options: Mapping[str, Any]) -> tuple[dict[str, Any], str]:
-    m = _physics("meeting").meeting(case, options["divergence"], tuple(options["sweep_range"]),
-                options["max_speed"])
+    return _meeting_many([case], options)[0]
+
+
+def _meeting_many(cases: Sequence[Case], options: Mapping[str, Any]
+                  ) -> list[tuple[dict[str, Any], str]]:
+    found = _physics("meeting").meeting_batch(cases, options["divergence"],
+                                              tuple(options["sweep_range"]),
+                                              options["max_speed"])
+    return [_meeting_row(m) for m in found]
+
+
+def _meeting_row(m: Any) -> tuple[dict[str, Any], str]:
     if m.sweep_deg is None:
         return {"meeting_sweep": np.nan, "meeting_speed": np.nan, "meeting_gap": np.nan,
                 **_flutter_values(_NO_FLUTTER)}, "not_found"
@@ -422,7 +432,7 @@ ANALYSES: dict[str, Analysis] = {
          "meeting_speed": Output((), _MS, "divergence speed at the meeting", "V_F = V_D"),
          "meeting_gap": Output((), "1", "|V_F - V_D| / V_D at the meeting (0: they meet)"),
          **_FLUTTER_OUTPUTS},
-        _meeting),
+        _meeting, _meeting_many),
 }
 
 
