@@ -9,14 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any
-
-import matplotlib.pyplot as plt
-import xarray as xr
+from typing import TYPE_CHECKING, Any
 
 from ..case import CaseError
 from ..study import mode_branch
 from . import plots
+
+if TYPE_CHECKING:
+    import matplotlib.pyplot as plt
 
 __all__ = ["CODED"]
 
@@ -35,6 +35,8 @@ def _check_branches(where: str, spec: Mapping[str, Any], studies: Mapping[str, A
 def _branches(name: str, spec: Mapping[str, Any], data: plots.Datasets) -> plt.Figure:
     """Frequency branches named by their character at the first x (study.mode_branch),
     drawn as a line plot with a ``branch`` dimension."""
+    import xarray as xr
+
     virtual: dict[str, xr.Dataset] = {}
     layers = []
     for i, layer in enumerate(spec["layers"]):
@@ -67,7 +69,7 @@ def _vg(name: str, spec: Mapping[str, Any], data: plots.Datasets) -> plt.Figure:
     """Frequency (top) and damping (bottom) of each root against speed; roots differ in
     colour, the values of the ``lines`` dimensions in line style; roots that did not
     converge at a speed are ringed."""
-    fig, (ax_f, ax_g) = plt.subplots(2, 1, sharex=True, figsize=(8.4, 6.6),
+    fig, (ax_f, ax_g) = plots.pyplot().subplots(2, 1, sharex=True, figsize=(8.4, 6.6),
                                      layout="constrained")
     legend = plots._Legend({})
     curve = 0  # every (layer, lines value) gets a line style of its own; roots a colour

@@ -20,21 +20,31 @@ import itertools
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
-import xarray as xr
 
 from ..case import CaseError
 from ..study import STATUS
 
-__all__ = ["KINDS", "PALETTE", "check_plot", "render", "save"]
+if TYPE_CHECKING:  # drawing imports them (pyplot()); checking a config needs neither
+    import matplotlib.pyplot as plt
+    import xarray as xr
 
-Datasets = Mapping[str, xr.Dataset]
+__all__ = ["KINDS", "PALETTE", "check_plot", "pyplot", "render", "save"]
+
+Datasets = Mapping[str, "xr.Dataset"]
+
+
+def pyplot():
+    """matplotlib's pyplot on the Agg backend (files only, no display), imported when a
+    figure is drawn: the config checks of every run import this module, not matplotlib."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot
+
+    return matplotlib.pyplot
 
 #: Okabe & Ito (2008), "Color universal design", without its yellow (too pale on white).
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000")
@@ -379,7 +389,7 @@ def render_lines(name: str, spec: Mapping[str, Any], data: Datasets) -> plt.Figu
     panels = spec.get("panels")
     first = data[spec["layers"][0]["study"]]
     values = first[panels].values if panels else [None]
-    fig, axes = plt.subplots(1, len(values), figsize=(4.2 * len(values) + 3.2, 4.6),
+    fig, axes = pyplot().subplots(1, len(values), figsize=(4.2 * len(values) + 3.2, 4.6),
                              squeeze=False, layout="constrained")
     legend = _Legend({})
     for ax, value in zip(axes[0], values, strict=True):
@@ -410,7 +420,7 @@ def save(fig: plt.Figure, stem: str | Path, caption: str = "") -> None:
     fig.savefig(f"{stem}.png", dpi=110, metadata={"Software": None, "Description": caption})
     fig.savefig(f"{stem}.pdf", metadata={"Creator": None, "Producer": None,
                                          "CreationDate": None, "Subject": caption})
-    plt.close(fig)
+    pyplot().close(fig)
 
 
 #: Every kind of plot: the layer drawers here, and the coded figures.
