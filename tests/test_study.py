@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -113,6 +114,32 @@ def test_meeting_batch_gives_the_single_case_answers():
         together = meeting.meeting_batch(cases, kind, span)
         assert together == [meeting.meeting(c, kind, span) for c in cases]
         assert all((m.sweep_deg is None) == (kind == "static") for m in together)
+
+
+def test_meeting_batch_with_a_failing_round_raises_and_does_not_hang(monkeypatch):
+    """A flutter_batch that raises for one search's sweep raises in every search of that
+    round; the searches end (none waits for another for ever) and meeting_batch raises,
+    so that the study falls back to its points one by one."""
+    real = meeting.flutter_batch
+
+    def fails_forward_of_minus_45(cases, *args):
+        if any(c.wing.sweep < -45.0 and c.stores for c in cases):
+            raise np.linalg.LinAlgError("singular matrix")
+        return real(cases, *args)
+
+    monkeypatch.setattr(meeting, "flutter_batch", fails_forward_of_minus_45)
+    cases = [goland_dict(), goland_dict(stores=[{"mass_ratio": 0.7, "position": 0.5}])]
+    outcome = []
+
+    def search() -> None:
+        with pytest.raises(np.linalg.LinAlgError):
+            meeting.meeting_batch(cases, "dynamic", (-60.0, -30.0))
+        outcome.append("raised")
+
+    worker = threading.Thread(target=search)
+    worker.start()
+    worker.join(timeout=120)
+    assert not worker.is_alive() and len(outcome) == 1
 
 
 @pytest.mark.parametrize(("config", "message"), [
