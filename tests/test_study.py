@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import subprocess
+import sys
 import threading
 from pathlib import Path
 
@@ -16,7 +18,7 @@ import pytest
 import xarray as xr
 
 import wingstore
-from tests.conftest import goland_dict
+from tests.conftest import ROOT, goland_dict
 from wingstore import flutter_solver, meeting, static, vibration
 from wingstore.study import ANALYSES, STATUS, Study, gather
 
@@ -83,6 +85,22 @@ def test_a_wing_that_does_not_diverge_is_converged_with_no_divergence_speed():
     assert ds["status"].values.tolist() == [STATUS["converged"]]
     assert np.isnan(ds["divergence_speed"]).all()
     assert np.isfinite(ds["flutter_speed"]).all()
+
+
+def test_checking_a_config_imports_no_solver_xarray_or_matplotlib():
+    """workflow/run and the Snakefile check the config on every run (a no-op rerun is
+    mostly that): it must not pay for scipy, xarray or matplotlib (1.4 s of imports before
+    they were deferred).  The package's names and submodules still resolve on use."""
+    code = ("import sys; from wingstore.study.config import load; "
+            "load(['config/config.yaml'], check_points=True); "
+            "print(sorted({'scipy', 'xarray', 'matplotlib', 'panelaero'} & set(sys.modules)))")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                          text=True, check=True)
+    assert done.stdout.strip() == "[]"
+    assert wingstore.dlm.K_GRID[0] == 0.0 and wingstore.modes is vibration.modes
+    assert "flutter" in dir(wingstore)
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        wingstore.nope  # noqa: B018
 
 
 def test_meeting_study_finds_where_flutter_meets_divergence():

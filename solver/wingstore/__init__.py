@@ -31,7 +31,16 @@ _HOME = {name: module for module, names in _LAZY.items() for name in names}
 def __getattr__(name: str):
     if name in _HOME:
         return getattr(import_module(f".{_HOME[name]}", __name__), name)
+    try:  # a submodule (wingstore.flutter_solver, wingstore.dlm, ...), as before
+        return import_module(f".{name}", __name__)
+    except ModuleNotFoundError as exc:
+        if exc.name != f"{__name__}.{name}":
+            raise
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_HOME})
 
 
 try:

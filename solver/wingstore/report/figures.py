@@ -70,7 +70,7 @@ def _vg(name: str, spec: Mapping[str, Any], data: plots.Datasets) -> plt.Figure:
     colour, the values of the ``lines`` dimensions in line style; roots that did not
     converge at a speed are ringed."""
     fig, (ax_f, ax_g) = plots.pyplot().subplots(2, 1, sharex=True, figsize=(8.4, 6.6),
-                                     layout="constrained")
+                                                layout="constrained")
     legend = plots._Legend({})
     curve = 0  # every (layer, lines value) gets a line style of its own; roots a colour
     for layer in spec["layers"]:

@@ -46,6 +46,7 @@ def pyplot():
 
     return matplotlib.pyplot
 
+
 #: Okabe & Ito (2008), "Color universal design", without its yellow (too pale on white).
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000")
 LINESTYLES = ("-", "--", ":", "-.")
@@ -390,7 +391,7 @@ def render_lines(name: str, spec: Mapping[str, Any], data: Datasets) -> plt.Figu
     first = data[spec["layers"][0]["study"]]
     values = first[panels].values if panels else [None]
     fig, axes = pyplot().subplots(1, len(values), figsize=(4.2 * len(values) + 3.2, 4.6),
-                             squeeze=False, layout="constrained")
+                                  squeeze=False, layout="constrained")
     legend = _Legend({})
     for ax, value in zip(axes[0], values, strict=True):
         for layer in spec["layers"]:
