@@ -121,10 +121,13 @@ def test_meeting_study_finds_where_flutter_meets_divergence():
     assert aft.flutter_speed_m_s < aft.divergence_speed_m_s
 
 
-def test_meeting_batch_gives_the_single_case_answers():
+@pytest.mark.parametrize("side_by_side", [2, meeting.SIDE_BY_SIDE])
+def test_meeting_batch_gives_the_single_case_answers(side_by_side, monkeypatch):
     """Searches side by side (one flutter_batch a round) give each case's own meeting, to
     the last bit: searches of different lengths (another store, the static divergence
-    speed) and one that ends after its scan (no meeting in the range)."""
+    speed) and ones that end after their scan (no meeting in the range); all three side
+    by side, or two and then one (SIDE_BY_SIDE)."""
+    monkeypatch.setattr(meeting, "SIDE_BY_SIDE", side_by_side)
     cases = [goland_dict(), goland_dict(stores=[{"mass_ratio": 0.7, "position": 0.5,
                                                  "offset": 0.3, "gyration": 0.1}]),
              goland_dict(aero={"strip_theory": "full"})]

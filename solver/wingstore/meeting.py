@@ -36,6 +36,9 @@ SWEEP_TOLERANCE = 1e-3
 #: Relative gap |V_F - V_D| / V_D at the refined sweep above which the flutter speed jumps
 #: there (another root becomes critical) instead of meeting the divergence speed.
 GAP_TOLERANCE = 1e-3
+#: Searches run side by side at most (meeting_batch): a round holds all their flutter
+#: cases at once, and 16 searches (a scan of 9 sweeps each) peaked at 270 MB (claim_8b).
+SIDE_BY_SIDE = 16
 
 
 @dataclass(frozen=True)
@@ -88,12 +91,16 @@ def meeting_batch(cases: Sequence[Case | dict], divergence: DivergenceKind = "dy
 
     Each search runs scipy's ``brentq`` in a thread of its own, only so that it can wait
     for the others' requests (:class:`_Lockstep`); the solving is done one batch at a time.
+    At most SIDE_BY_SIDE searches run together (the memory of a round).
     """
     cases = [load_case(c) for c in cases]
     lo, hi = sweep_range
     if not (-90.0 < lo < hi < 90.0):
         raise CaseError(f"sweep_range = {list(sweep_range)!r}: must be [lo, hi] with "
                         "-90 < lo < hi < 90 (deg)")
+    if len(cases) > SIDE_BY_SIDE:
+        return [m for k in range(0, len(cases), SIDE_BY_SIDE) for m in meeting_batch(
+            cases[k : k + SIDE_BY_SIDE], divergence, sweep_range, max_speed)]
     if len(cases) == 1:
         return [_search(cases[0], divergence, lo, hi, lambda at: flutter_batch(at, max_speed))]
     lockstep = _Lockstep(len(cases), max_speed)
