@@ -203,10 +203,10 @@ def _flutter(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         rows.append(f"no flutter below the maximum speed {f.max_speed_m_s:g} m/s")
     else:
         rows += [f"flutter speed      {f.flutter_speed_m_s:.6g} m/s "
-                f"({3.6 * f.flutter_speed_m_s:.6g} km/h)",
-                f"flutter frequency  {f.flutter_frequency_hz:.6g} Hz",
-                f"reduced frequency  {f.reduced_frequency:.6g}",
-                f"flutter mode       {f.flutter_mode}"]
+                 f"({3.6 * f.flutter_speed_m_s:.6g} km/h)",
+                 f"flutter frequency  {f.flutter_frequency_hz:.6g} Hz",
+                 f"reduced frequency  {f.reduced_frequency:.6g}",
+                 f"flutter mode       {f.flutter_mode}"]
     if not f.converged:
         rows.append("warning: some roots did not converge or were followed without step "
                     "control; check the V-g data")

@@ -22,7 +22,7 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 
-from .aero import aerodynamics
+from .aero import UnsteadyAero, aerodynamics
 from .case import DEFAULT_MAX_SPEED, Case, CaseError, load_case
 from .static import divergence
 from .structure import Galerkin
@@ -627,7 +627,7 @@ def _groups(models: list[_Model]) -> list[list[int]]:
         by_kind.setdefault((m.r, m.aero.family), []).append(i)
     out = []
     for members in by_kind.values():
-        size = max(1, MAX_LANES * 5 // models[members[0]].terms.shape[0])
+        size = max(1, MAX_LANES * len(UnsteadyAero.TERMS) // models[members[0]].terms.shape[0])
         out += [members[k : k + size] for k in range(0, len(members), size)]
     return out
 

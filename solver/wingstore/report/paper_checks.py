@@ -29,6 +29,7 @@ import numpy as np
 import xarray as xr
 
 from ..study import STATUS, mode_branch
+from .table1 import LATTICE
 
 __all__ = ["CLAIMS", "DLM_CLAIMS", "DLM_STUDIES", "VERDICTS", "Claim", "check_all"]
 
@@ -36,8 +37,6 @@ Datasets = Mapping[str, xr.Dataset]
 #: How a claim ends.
 VERDICTS = ("agrees", "holds under a stated choice", "does not hold")
 R = "shear_ratio"
-#: The lattice's dimensions (aero.panels_chordwise, aero.panels_spanwise as axes of one value).
-LATTICE = ("panels_chordwise", "panels_spanwise")
 
 
 @dataclass(frozen=True)

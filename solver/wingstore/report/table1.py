@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:  # checking a config imports this module; only the tables read data
     import xarray as xr
 
-from ..case import Aero, CaseError
+from ..case import Aero, CaseError, Flow
 
 __all__ = ["DEFAULT_STUDIES", "check", "table1_markdown"]
 
@@ -158,7 +158,7 @@ def _lattice(ds: xr.Dataset) -> str:
     base = json.loads(ds.attrs.get("study", "{}")).get("base", {})
     aero = {**asdict(Aero()), **base.get("aero", {})}
     size = [int(ds[d]) if d in ds.coords else aero[d] for d in LATTICE]
-    mach = base.get("flow", {}).get("mach", 0.0)
+    mach = base.get("flow", {}).get("mach", Flow().mach)
     return f"{size[0]} x {size[1]} boxes, Mach {mach:g}"
 
 

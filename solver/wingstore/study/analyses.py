@@ -225,7 +225,7 @@ def _none(value: float | None) -> float:
 def _physics(module: str) -> ModuleType:
     """A solver module of the package, imported when a point is solved: checking a config
     (the Snakefile's part in every run) needs none of them, nor scipy."""
-    return import_module(f"{__package__.rpartition('.')[0]}.{module}")
+    return import_module(f"..{module}", __package__)
 
 
 def _padded(values: Any, size: int, fill: Any) -> np.ndarray:
