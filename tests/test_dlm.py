@@ -166,19 +166,24 @@ def test_explicit_mirror_equals_full_span_lattice_panelaero_symmetry_does_not(kb
     assert error <= 1e-12 * abs(want) if kb == 0.0 else error > 0.1 * abs(want)
 
 
-def test_symmetric_aic_is_the_right_rows_of_the_whole_mirrored_lattice():
-    """_symmetric_aic's two n-box grids give A_RR + A_RL of the whole 2n-box lattice
-    (panelaero on the right half and its mirror image together), to the bit: swept, so
-    the mirror image's boxes differ from the right half's, and at Mach 0.5, where
-    panelaero scales the x of receivers and senders alike."""
-    planform, mesh = dlm.Planform(6.096, 1.8288, 30.0), dlm.Mesh.uniform(3, 8, 0.5)
+@pytest.mark.parametrize(("sweep", "mesh"), [(30.0, dlm.Mesh.uniform(3, 8, 0.5)),
+                                           (-20.0, dlm.Mesh(5, (0.0, 0.1, 0.35, 0.4, 1.0), 0.3)),
+                                           (10.0, dlm.Mesh.uniform(1, 4))])
+def test_symmetric_aic_is_the_right_rows_of_the_whole_mirrored_lattice(sweep, mesh):
+    """_symmetric_aic's translated rows give A_RR + A_RL of the whole 2n-box lattice
+    (panelaero on the right half and its mirror image together) to roundoff: swept either
+    way, so the mirror image's boxes differ from the right half's; at Mach 0.5 and 0.3,
+    where panelaero scales the x of receivers and senders alike; on unequal strips; and
+    with one box a chord (m = 1: the lattice itself)."""
+    planform = dlm.Planform(6.096, 1.8288, sweep)
     corners = dlm.lattice(planform, mesh)
     n = corners.shape[0]
-    for kappa in (0.0, 0.4):
+    for kappa in (0.0, 0.4, 3.0):
         whole = dlm._aic(dlm.aerogrid(np.concatenate([corners, dlm._mirror(corners)])),
                          mesh.mach, kappa)
-        np.testing.assert_array_equal(dlm._symmetric_aic(planform, mesh, kappa),
-                                      whole[:n, :n] + whole[:n, n:])
+        want = whole[:n, :n] + whole[:n, n:]
+        np.testing.assert_allclose(dlm._symmetric_aic(planform, mesh, kappa), want, rtol=0,
+                                   atol=1e-13 * np.abs(want).max())
 
 
 def test_panelaero_xz_symmetry_root_cause():

@@ -103,24 +103,29 @@ class Mesh:
 
 
 # ------------------------------------------------------------------ lattice
-def lattice(planform: Planform, mesh: Mesh) -> np.ndarray:
+def lattice(planform: Planform, mesh: Mesh, rows: np.ndarray | None = None) -> np.ndarray:
     """Corners (n, 4, 3) of the right half wing's boxes in the frame of theory.md section
     7b (X aft, Y to starboard, Z up; the root's leading edge at X = 0).  Corners 1-2-3-4
     are front-left, rear-left, rear-right, front-right (panelaero's order, its
     doc/tutorials/helper_functions/build_aeromodel.py): every box is defined left to
-    right, normal up.  Strip by strip from the root, front to rear within a strip."""
+    right, normal up.  Strip by strip from the root, front to rear within a strip.
+
+    ``rows``: the chordwise rows of every strip (default 0 ... chordwise - 1, the wing);
+    others are the same boxes translated by whole box lengths along the chord, ahead of
+    or behind the wing (``_symmetric_aic``)."""
     lam = math.radians(planform.sweep)
     c_s = planform.chord / math.cos(lam)  # streamwise chord
     y = np.asarray(mesh.stations) * planform.semispan * math.cos(lam)
-    d = np.linspace(0.0, 1.0, mesh.chordwise + 1)
-    x = y[None, :] * math.tan(lam) + c_s * d[:, None]  # (row, station)
-    i, j = np.meshgrid(np.arange(mesh.chordwise), np.arange(y.size - 1))
+    rows = np.arange(mesh.chordwise) if rows is None else np.asarray(rows)
+    d = (rows[:, None] + np.array([0.0, 1.0])) / mesh.chordwise  # (row, front/rear)
+    x = y[None, None, :] * math.tan(lam) + c_s * d[:, :, None]  # (row, front/rear, station)
+    i, j = np.meshgrid(np.arange(rows.size), np.arange(y.size - 1))
     i, j = i.ravel(), j.ravel()
     zero = np.zeros(i.size)
-    return np.stack([np.stack([x[i, j], y[j], zero], axis=1),
-                     np.stack([x[i + 1, j], y[j], zero], axis=1),
-                     np.stack([x[i + 1, j + 1], y[j + 1], zero], axis=1),
-                     np.stack([x[i, j + 1], y[j + 1], zero], axis=1)], axis=1)
+    return np.stack([np.stack([x[i, 0, j], y[j], zero], axis=1),
+                     np.stack([x[i, 1, j], y[j], zero], axis=1),
+                     np.stack([x[i, 1, j + 1], y[j + 1], zero], axis=1),
+                     np.stack([x[i, 0, j + 1], y[j + 1], zero], axis=1)], axis=1)
 
 
 def _mirror(corners: np.ndarray) -> np.ndarray:
@@ -172,16 +177,38 @@ def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
     collocation points, loaded by the right half and by its mirror image.
 
     panelaero's calc_Ajj takes the receiving points ('offset_j') and their normals ('N')
-    from the rows of its grid and everything else from the sending boxes, pair by pair; so
-    the mirror image's boxes with the right half's receiving points give A_RL.  Two grids
-    of n boxes are n^2 kernel pairs each, against the (2n)^2 of the whole lattice (whose
-    right rows these are, to the bit: tests/test_dlm.py), about 3 times faster.  The
-    lattice is planar, so the relative dihedral that calc_Ajj forms from the sending boxes
-    alone is zero, as it is in the whole lattice."""
-    corners = lattice(planform, mesh)
-    right = aerogrid(corners)
-    cross = {**aerogrid(_mirror(corners)), "offset_j": right["offset_j"], "N": right["N"]}
-    return _aic(right, mesh.mach, kappa) + _aic(cross, mesh.mach, kappa)
+    from the rows of its grid and everything else from the sending boxes, pair by pair,
+    and the kernel depends only on where the receiver lies relative to the box.  The
+    boxes of a strip are one box translated along the chord, so the entry of receiving
+    box (row a, strip b) and sending box (row c, strip d), of the right half or of its
+    mirror image, depends on (a - c, b, d) only.  Every row offset a - c is the
+    difference of one of m receiving rows and one of m sending rows (``_row_offsets``),
+    so two grids of m strips-full of boxes give every entry: 2 (m N_s)^2 kernel pairs
+    against the 2 n^2 of the lattice itself (m = 4 for 8 chordwise boxes: 4 times
+    fewer).  The translated boxes lie ahead of the wing; the entries equal the lattice's
+    own to roundoff (tests/test_dlm.py).  panelaero's VLM zeroes a whole row where a
+    receiver meets a vortex line, which no pair of these grids does either (receivers sit
+    mid-strip, at 3/4 of a box's chord).  The lattice is planar, so the
+    relative dihedral that calc_Ajj forms from the sending boxes alone is zero, as it is
+    in the whole lattice."""
+    nc, ns = mesh.chordwise, mesh.spanwise
+    receiving, sending, m = _row_offsets(nc)
+    points = aerogrid(lattice(planform, mesh, receiving))
+    boxes = lattice(planform, mesh, sending)
+    g = sum(_aic({**aerogrid(b), "offset_j": points["offset_j"], "N": points["N"]},
+                 mesh.mach, kappa) for b in (boxes, _mirror(boxes)))
+    offset = np.arange(nc)[:, None] - np.arange(nc)[None, :] + nc - 1  # (a, c): a - c + nc - 1
+    a = g.reshape(ns, m, ns, m)[:, offset % m, :, offset // m]  # (a, c, b, d)
+    return a.transpose(2, 0, 3, 1).reshape(nc * ns, nc * ns)
+
+
+def _row_offsets(chordwise: int) -> tuple[np.ndarray, np.ndarray, int]:
+    """m receiving rows and m sending rows whose differences are every row offset of a
+    strip, -(chordwise - 1) ... chordwise - 1: receiving rows i - (chordwise - 1) and
+    sending rows -m j (i, j = 0 ... m - 1) differ by i + m j - (chordwise - 1), every
+    integer from there to m^2 - chordwise; m is the smallest with m^2 >= 2 chordwise - 1."""
+    m = math.isqrt(2 * chordwise - 2) + 1
+    return np.arange(m) - (chordwise - 1), -m * np.arange(m), m
 
 
 #: SHA-256 of this module's source: the on-disk cache holds matrices of this lattice code.
