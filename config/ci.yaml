@@ -1,8 +1,8 @@
 # The CI config: config/config.yaml with coarser axes (2-5 values), fewer V-g speeds,
-# narrower meeting searches and 4 x 12 doublet lattices (0.4 s a planform, 3 % below the
-# converged V_F), so that the whole DAG runs in well under a minute.  An
-# extending config may change only axes, options and chunk sizes (config/README.md), so
-# bases, captions and plots cannot drift from the paper's config.
+# narrower meeting searches and 4 x 12 doublet lattices (3 % below the converged V_F), so
+# that the whole DAG runs in well under a minute.  An extending config may change only
+# axes, options and chunk sizes (config/README.md), so bases, captions and plots cannot
+# drift from the paper's config.
 extends: config.yaml  # relative to this file
 chunk_size: 4
 studies:

@@ -12,8 +12,8 @@
 # paid per job, and a flutter point takes about 25 ms in a chunk (docs/scaling.md), so a
 # chunk of 200 flutter points is about 5 s of work: most studies are one job, and the 29
 # studies keep two cores busy side by side; a meeting point (a search over the sweep, solved
-# side by side with the chunk's other points) is about 0.5 s.  The doublet-lattice sweep
-# sets its own.  On a cluster, larger chunks still (docs/scaling.md).
+# side by side with the chunk's other points) is about 0.5 s.  On a cluster, larger chunks
+# still (docs/scaling.md).
 chunk_size: 200
 
 # CHOICE: the paper's AR 6.16 tip-weight wing (Goland & Luke 1948) has no public data
@@ -35,8 +35,8 @@ chunk_size: 200
 # lifting-surface aerodynamics of docs/theory.md section 7b beside the paper's strip
 # theory) use 8 x 24 boxes on the half wing, Mach 0: box aspect ratio 1.1 on the Goland
 # wing, 0.9 % below 16 x 48 in V_F (docs/validation.md section 12).  The lattice is an
-# axis of one value, so that config/ci.yaml can coarsen it.  A lattice costs about 3 s
-# per planform and every sweep angle is one, so the DLM sweep study takes 10 deg steps;
+# axis of one value, so that config/ci.yaml can coarsen it.  Every sweep angle is a new
+# lattice (its cost: docs/scaling.md), so the DLM sweep study takes 10 deg steps;
 # the pipeline shares the lattices between jobs in cache/dlm (WINGSTORE_DLM_CACHE).
 
 studies:
@@ -171,7 +171,6 @@ studies:
     options: {divergence: static, sweep_range: [-65, -25]}
   fig11_12_sweep_dlm:
     analysis: flutter
-    chunk_size: 20  # 5 sweeps a job (3 jobs): a planform's lattice costs about 3 s
     base:
       <<: *goland_store
       aero: {unsteady: dlm}

@@ -124,9 +124,9 @@ def test_every_study_of_the_paper_config_is_valid(tmp_path):
     dry = subprocess.run([str(SNAKEMAKE), "-n", "all"], cwd=tmp_path, capture_output=True,
                          text=True, timeout=120)
     assert dry.returncode == 0, dry.stderr
-    for name in full.studies:
+    for name in full.studies:  # a study of several chunks is solved chunk by chunk
         assert f"results/{name}.nc" in dry.stdout
-    assert "chunk-0000" in dry.stdout
+        assert (f"results/{name}/chunk-0000.nc" in dry.stdout) == (full.chunks(name) > 1)
 
 
 def test_report_is_one_file_with_every_figure_and_table1(workdir):

@@ -226,7 +226,7 @@ _AERO: dict[str, Any] = {
                             renamed={"bah": "'bah' (before 0.2) is now 'bcg-no-moment'; "
                                      "'bcg' is the Barmby-Cunningham-Garrick form"}),
     # 8 x 24 (box aspect ratio 1.1 on the Goland wing): the mesh convergence study of
-    # docs/validation.md section 12 (0.9 % below 16 x 48 in V_F, about 3 s a planform)
+    # docs/validation.md section 12 (0.9 % below 16 x 48 in V_F)
     "panels_chordwise": _Num(1, 64, integer=True, default=8, symbol="N_c", doc="dlm: "
                              "equal boxes along the chord of the half wing's lattice"),
     "panels_spanwise": _Num(1, 256, integer=True, default=24, symbol="N_s", doc="dlm: "
@@ -300,9 +300,9 @@ def _check_mapping(path: str, raw: Any, spec: Mapping[str, Any]) -> dict[str, An
 
 
 #: Most boxes of the half wing's doublet lattice (aero.panels_chordwise x
-#: aero.panels_spanwise): panelaero's kernel arrays grow as n^2 (two grids of n boxes,
-#: dlm._symmetric_aic); 16 x 48 = 768 boxes took 73 s a planform and 0.54 GB
-#: (docs/scaling.md), so this limit is about 2 minutes and 1 GB (estimated as n^2).
+#: aero.panels_spanwise): a planform's table of 20 complex n x n matrices (dlm.K_GRID)
+#: is 16 n^2 bytes each, 335 MB at this limit; its kernel pairs grow as 4 n N_s
+#: (dlm._symmetric_aic).  The time and memory measured up to 768 boxes: docs/scaling.md.
 MAX_BOXES = 1024
 
 #: Default top of the speed range searched for flutter, m/s (wingstore.flutter and the
