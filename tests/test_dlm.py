@@ -170,11 +170,12 @@ def test_explicit_mirror_equals_full_span_lattice_panelaero_symmetry_does_not(kb
                                            (-20.0, dlm.Mesh(5, (0.0, 0.1, 0.35, 0.4, 1.0), 0.3)),
                                            (10.0, dlm.Mesh.uniform(1, 4))])
 def test_symmetric_aic_is_the_right_rows_of_the_whole_mirrored_lattice(sweep, mesh):
-    """_symmetric_aic's translated rows give A_RR + A_RL of the whole 2n-box lattice
+    """_symmetric_aic's translated boxes give A_RR + A_RL of the whole 2n-box lattice
     (panelaero on the right half and its mirror image together) to roundoff: swept either
     way, so the mirror image's boxes differ from the right half's; at Mach 0.5 and 0.3,
-    where panelaero scales the x of receivers and senders alike; on unequal strips; and
-    with one box a chord (m = 1: the lattice itself)."""
+    where panelaero scales the x of receivers and senders alike; on equal strips (A_RR
+    from strips translated too) and unequal ones (the lattice's own strips); and with one
+    box a chord (m = 1: the lattice's own rows)."""
     planform = dlm.Planform(6.096, 1.8288, sweep)
     corners = dlm.lattice(planform, mesh)
     n = corners.shape[0]

@@ -301,7 +301,7 @@ def _check_mapping(path: str, raw: Any, spec: Mapping[str, Any]) -> dict[str, An
 
 #: Most boxes of the half wing's doublet lattice (aero.panels_chordwise x
 #: aero.panels_spanwise): a planform's table of 20 complex n x n matrices (dlm.K_GRID)
-#: is 16 n^2 bytes each, 335 MB at this limit; its kernel pairs grow as 4 n N_s
+#: is 16 n^2 bytes each, 335 MB at this limit; its kernel pairs grow as 2 n N_s
 #: (dlm._symmetric_aic).  The time and memory measured up to 768 boxes: docs/scaling.md.
 MAX_BOXES = 1024
 

@@ -103,29 +103,32 @@ class Mesh:
 
 
 # ------------------------------------------------------------------ lattice
-def lattice(planform: Planform, mesh: Mesh, rows: np.ndarray | None = None) -> np.ndarray:
+def lattice(planform: Planform, mesh: Mesh, rows: np.ndarray | None = None,
+            strips: np.ndarray | None = None) -> np.ndarray:
     """Corners (n, 4, 3) of the right half wing's boxes in the frame of theory.md section
     7b (X aft, Y to starboard, Z up; the root's leading edge at X = 0).  Corners 1-2-3-4
     are front-left, rear-left, rear-right, front-right (panelaero's order, its
     doc/tutorials/helper_functions/build_aeromodel.py): every box is defined left to
     right, normal up.  Strip by strip from the root, front to rear within a strip.
 
-    ``rows``: the chordwise rows of every strip (default 0 ... chordwise - 1, the wing);
-    others are the same boxes translated by whole box lengths along the chord, ahead of
-    or behind the wing (``_symmetric_aic``)."""
+    ``rows`` and ``strips``: the chordwise rows and spanwise strips (default: the wing's,
+    0 ... chordwise - 1 and 0 ... spanwise - 1).  Others are the same boxes translated by
+    whole box lengths, along the chord ahead of or behind the wing, and (on equal strips
+    only, which continue past the mesh's stations) along the span (``_symmetric_aic``)."""
     lam = math.radians(planform.sweep)
     c_s = planform.chord / math.cos(lam)  # streamwise chord
-    y = np.asarray(mesh.stations) * planform.semispan * math.cos(lam)
+    ns = mesh.spanwise
     rows = np.arange(mesh.chordwise) if rows is None else np.asarray(rows)
-    d = (rows[:, None] + np.array([0.0, 1.0])) / mesh.chordwise  # (row, front/rear)
-    x = y[None, None, :] * math.tan(lam) + c_s * d[:, :, None]  # (row, front/rear, station)
-    i, j = np.meshgrid(np.arange(rows.size), np.arange(y.size - 1))
-    i, j = i.ravel(), j.ravel()
+    strips = np.arange(ns) if strips is None else np.asarray(strips)
+    inside = np.asarray(mesh.stations)[np.clip(strips[:, None] + [0, 1], 0, ns)]
+    beyond = (strips[:, None] + np.array([0.0, 1.0])) / ns
+    y = np.where((strips[:, None] + [0, 1] >= 0) & (strips[:, None] + [0, 1] <= ns),
+                 inside, beyond) * planform.semispan * math.cos(lam)  # (strip, left/right)
+    d = c_s * (rows[:, None] + np.array([0.0, 1.0])) / mesh.chordwise  # (row, front/rear)
+    i, j = (g.ravel() for g in np.meshgrid(np.arange(rows.size), np.arange(strips.size)))
     zero = np.zeros(i.size)
-    return np.stack([np.stack([x[i, 0, j], y[j], zero], axis=1),
-                     np.stack([x[i, 1, j], y[j], zero], axis=1),
-                     np.stack([x[i, 1, j + 1], y[j + 1], zero], axis=1),
-                     np.stack([x[i, 0, j + 1], y[j + 1], zero], axis=1)], axis=1)
+    return np.stack([np.stack([y[j, e] * math.tan(lam) + d[i, f], y[j, e], zero], axis=1)
+                     for e, f in ((0, 0), (0, 1), (1, 1), (1, 0))], axis=1)
 
 
 def _mirror(corners: np.ndarray) -> np.ndarray:
@@ -180,35 +183,50 @@ def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
     from the rows of its grid and everything else from the sending boxes, pair by pair,
     and the kernel depends only on where the receiver lies relative to the box.  The
     boxes of a strip are one box translated along the chord, so the entry of receiving
-    box (row a, strip b) and sending box (row c, strip d), of the right half or of its
-    mirror image, depends on (a - c, b, d) only.  Every row offset a - c is the
-    difference of one of m receiving rows and one of m sending rows (``_row_offsets``),
-    so two grids of m strips-full of boxes give every entry: 2 (m N_s)^2 kernel pairs
-    against the 2 n^2 of the lattice itself (m = 4 for 8 chordwise boxes: 4 times
-    fewer).  The translated boxes lie ahead of the wing; the entries equal the lattice's
-    own to roundoff (tests/test_dlm.py).  panelaero's VLM zeroes a whole row where a
-    receiver meets a vortex line, which no pair of these grids does either (receivers sit
-    mid-strip, at 3/4 of a box's chord).  The lattice is planar, so the
-    relative dihedral that calc_Ajj forms from the sending boxes alone is zero, as it is
-    in the whole lattice."""
-    nc, ns = mesh.chordwise, mesh.spanwise
-    receiving, sending, m = _row_offsets(nc)
-    points = aerogrid(lattice(planform, mesh, receiving))
-    boxes = lattice(planform, mesh, sending)
-    g = sum(_aic({**aerogrid(b), "offset_j": points["offset_j"], "N": points["N"]},
-                 mesh.mach, kappa) for b in (boxes, _mirror(boxes)))
-    offset = np.arange(nc)[:, None] - np.arange(nc)[None, :] + nc - 1  # (a, c): a - c + nc - 1
-    a = g.reshape(ns, m, ns, m)[:, offset % m, :, offset // m]  # (a, c, b, d)
-    return a.transpose(2, 0, 3, 1).reshape(nc * ns, nc * ns)
+    box (row a, strip b) and sending box (row c, strip d) depends on (a - c, b, d) only;
+    on equal strips A_RR's depends on (a - c, b - d) (the mirror image's boxes are
+    translated along the other wing's span, so A_RL's still needs b and d).  Every
+    offset is the difference of one of m receiving and one of m sending positions
+    (``_offsets``), so grids of those give every entry: (m N_s)^2 kernel pairs for A_RL
+    and (m m_s)^2 for A_RR against n^2 each (8 x 24 boxes: m = 4, m_s = 7, 7 times fewer
+    in all).  The translated boxes lie ahead of the wing (and, for A_RR, inboard of its
+    root); the entries equal the lattice's own to roundoff (tests/test_dlm.py).
+    panelaero's VLM zeroes a whole row where a receiver meets a vortex line, which no
+    pair of these grids does either (receivers sit mid-strip, at 3/4 of a box's chord).
+    The lattice is planar, so the relative dihedral that calc_Ajj forms from the sending
+    boxes alone is zero, as it is in the whole lattice."""
+    ns = mesh.spanwise
+    rows = _offsets(mesh.chordwise)
+    own = (np.arange(ns), np.arange(ns), *np.meshgrid(np.arange(ns), np.arange(ns),
+                                                      indexing="ij"))
+    equal = np.allclose(np.diff(mesh.stations), 1.0 / ns, rtol=0.0, atol=1e-12)
+    a = (_block(planform, mesh, kappa, rows, _offsets(ns) if equal else own, mirror=False)
+         + _block(planform, mesh, kappa, rows, own, mirror=True))
+    return a.reshape(mesh.boxes, mesh.boxes)
 
 
-def _row_offsets(chordwise: int) -> tuple[np.ndarray, np.ndarray, int]:
-    """m receiving rows and m sending rows whose differences are every row offset of a
-    strip, -(chordwise - 1) ... chordwise - 1: receiving rows i - (chordwise - 1) and
-    sending rows -m j (i, j = 0 ... m - 1) differ by i + m j - (chordwise - 1), every
-    integer from there to m^2 - chordwise; m is the smallest with m^2 >= 2 chordwise - 1."""
-    m = math.isqrt(2 * chordwise - 2) + 1
-    return np.arange(m) - (chordwise - 1), -m * np.arange(m), m
+def _offsets(count: int) -> tuple[np.ndarray, ...]:
+    """Positions along one direction of the lattice (rows or strips): m receiving ones
+    i - (count - 1) and m sending ones -m j (i, j = 0 ... m - 1), whose differences i + m j
+    - (count - 1) are every offset of count boxes, -(count - 1) ... count - 1 (m is the
+    smallest with m^2 >= 2 count - 1); and, for each pair (k, l) of the lattice's boxes
+    (count, count), the i and the j whose positions differ by k - l."""
+    m = math.isqrt(2 * count - 2) + 1
+    offset = np.arange(count)[:, None] - np.arange(count)[None, :] + count - 1
+    return np.arange(m) - (count - 1), -m * np.arange(m), offset % m, offset // m
+
+
+def _block(planform: Planform, mesh: Mesh, kappa: float, rows: tuple[np.ndarray, ...],
+           strips: tuple[np.ndarray, ...], mirror: bool) -> np.ndarray:
+    """A_RR (or with ``mirror`` A_RL) as (b, a, d, c): receiving strip and row, sending
+    strip and row; ``rows`` and ``strips`` as :func:`_offsets` gives them."""
+    points = aerogrid(lattice(planform, mesh, rows[0], strips[0]))
+    boxes = lattice(planform, mesh, rows[1], strips[1])
+    g = _aic({**aerogrid(_mirror(boxes) if mirror else boxes), "offset_j": points["offset_j"],
+              "N": points["N"]}, mesh.mach, kappa)
+    g = g.reshape(strips[0].size, rows[0].size, strips[1].size, rows[1].size)
+    return g[strips[2][:, None, :, None], rows[2][None, :, None, :],
+             strips[3][:, None, :, None], rows[3][None, :, None, :]]
 
 
 #: SHA-256 of this module's source: the on-disk cache holds matrices of this lattice code.
