@@ -120,10 +120,10 @@ def lattice(planform: Planform, mesh: Mesh, rows: np.ndarray | None = None,
     ns = mesh.spanwise
     rows = np.arange(mesh.chordwise) if rows is None else np.asarray(rows)
     strips = np.arange(ns) if strips is None else np.asarray(strips)
-    inside = np.asarray(mesh.stations)[np.clip(strips[:, None] + [0, 1], 0, ns)]
-    beyond = (strips[:, None] + np.array([0.0, 1.0])) / ns
-    y = np.where((strips[:, None] + [0, 1] >= 0) & (strips[:, None] + [0, 1] <= ns),
-                 inside, beyond) * planform.semispan * math.cos(lam)  # (strip, left/right)
+    edges = strips[:, None] + np.array([0, 1])  # (strip, left/right): station numbers
+    eta = np.where((edges >= 0) & (edges <= ns),
+                   np.asarray(mesh.stations)[np.clip(edges, 0, ns)], edges / ns)
+    y = eta * planform.semispan * math.cos(lam)
     d = c_s * (rows[:, None] + np.array([0.0, 1.0])) / mesh.chordwise  # (row, front/rear)
     i, j = (g.ravel() for g in np.meshgrid(np.arange(rows.size), np.arange(strips.size)))
     zero = np.zeros(i.size)
@@ -197,8 +197,8 @@ def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
     boxes alone is zero, as it is in the whole lattice."""
     ns = mesh.spanwise
     rows = _offsets(mesh.chordwise)
-    own = (np.arange(ns), np.arange(ns), *np.meshgrid(np.arange(ns), np.arange(ns),
-                                                      indexing="ij"))
+    own = (np.arange(ns), np.arange(ns),  # the lattice's own strips, each pair as it is
+           *np.meshgrid(np.arange(ns), np.arange(ns), indexing="ij"))
     equal = np.allclose(np.diff(mesh.stations), 1.0 / ns, rtol=0.0, atol=1e-12)
     a = (_block(planform, mesh, kappa, rows, _offsets(ns) if equal else own, mirror=False)
          + _block(planform, mesh, kappa, rows, own, mirror=True))
