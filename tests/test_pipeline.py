@@ -10,6 +10,7 @@ from __future__ import annotations
 import base64
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -240,10 +241,13 @@ def interrupt_after_some_chunks(where: Path, sig: signal.Signals) -> dict[Path, 
     _, err = proc.communicate(timeout=120)
     assert proc.returncode != 0
     assert not (where / "reports" / "index.html").exists()
-    if sig == signal.SIGINT:  # Ctrl-C: workflow/run ends in one line of its own (above it
-        # Snakemake relays its interrupted jobs' output, tracebacks included)
+    if sig == signal.SIGINT:  # Ctrl-C: workflow/run ends in one line of its own, above it
+        # Snakemake's account of the jobs it cancelled, and no traceback through this
+        # project's code: the jobs die of the signal (workflow/scripts); one can only come
+        # from Snakemake's preamble of a job script, before the script's first line
         assert proc.returncode == 130, err[-3000:]
         assert err.rstrip("\n").splitlines()[-1].startswith("wingstore: interrupted"), err
+        assert not re.search(r'File "[^"]*(wingstore|workflow/scripts)/', err), err[-3000:]
     # a job killed between writing its file and Snakemake noting it done is redone
     incomplete = {base64.urlsafe_b64decode(p.name).decode()
                   for p in (where / ".snakemake" / "incomplete").glob("*")}

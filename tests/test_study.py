@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
+import signal
 import subprocess
 import sys
 import threading
@@ -399,3 +401,29 @@ def test_a_chunk_solved_together_equals_its_points_solved_alone(analysis):
         for name, value in values.items():
             np.testing.assert_array_equal(together[name][i].values, value.astype(
                 together[name].dtype))
+
+
+def test_meeting_batch_interrupted_stops_every_search(monkeypatch):
+    """Ctrl-C (SIGINT: KeyboardInterrupt in the calling thread) while searches run side by
+    side ends them at their next request: meeting_batch raises it after at most the round
+    that was being solved, and no search thread is left running (before, every search ran
+    to its end first: a meeting job went on for seconds after Ctrl-C)."""
+    real, rounds = meeting.flutter_batch, []
+
+    def counted(cases, *args):
+        rounds.append(len(cases))
+        if len(rounds) == 2:  # as a terminal's Ctrl-C would, during the second round
+            os.kill(os.getpid(), signal.SIGINT)
+        return real(cases, *args)
+
+    monkeypatch.setattr(meeting, "flutter_batch", counted)
+    cases = [goland_dict(), goland_dict(stores=[{"mass_ratio": 0.7, "position": 0.5}])]
+    before = threading.active_count()
+    handler = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            meeting.meeting_batch(cases, "dynamic", (-60.0, -30.0))
+    finally:
+        signal.signal(signal.SIGINT, handler)
+    assert rounds == [14, 2]  # the scan of both searches, then the round under way
+    assert threading.active_count() == before

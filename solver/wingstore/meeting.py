@@ -112,29 +112,43 @@ def meeting_batch(cases: Sequence[Case | dict], divergence: DivergenceKind = "dy
             lockstep.leave()
 
     with ThreadPoolExecutor(max_workers=len(cases)) as pool:
-        return list(pool.map(search, cases))
+        searches = [pool.submit(search, case) for case in cases]
+        try:
+            return [s.result() for s in searches]
+        except BaseException:  # Ctrl-C (KeyboardInterrupt) reaches this thread only
+            lockstep.stop()  # the searches end at their next request, not at their end
+            raise
 
 
 class _Lockstep:
     """Flutter solutions for searches running side by side: a search's request waits
     until every search still running has made one (or ended), and then one flutter_batch
-    serves them all.  A batch that raises raises in every search that asked."""
+    serves them all.  A batch that raises raises in every search that asked; after
+    :meth:`stop`, every request raises."""
 
     def __init__(self, searches: int, max_speed: float):
         self.running = searches
         self.max_speed = max_speed
         self.waiting: list[tuple[list[Case], list]] = []  # (cases, the box for the answer)
         self.ready = threading.Condition()
+        self.stopped = False
 
     def __call__(self, cases: list[Case]) -> list[Flutter]:
         box: list = []
         with self.ready:
             self.waiting.append((cases, box))
             self._serve_if_all_asked()
-            self.ready.wait_for(lambda: bool(box))
+            self.ready.wait_for(lambda: bool(box) or self.stopped)
+        if not box:
+            raise _Stopped
         if isinstance(box[0], BaseException):
             raise box[0]
         return box[0]
+
+    def stop(self) -> None:
+        with self.ready:
+            self.stopped = True
+            self.ready.notify_all()
 
     def leave(self) -> None:
         with self.ready:
@@ -142,7 +156,7 @@ class _Lockstep:
             self._serve_if_all_asked()
 
     def _serve_if_all_asked(self) -> None:
-        if not self.waiting or len(self.waiting) < self.running:
+        if not self.waiting or len(self.waiting) < self.running or self.stopped:
             return
         every = [c for cases, _ in self.waiting for c in cases]
         try:
@@ -156,6 +170,10 @@ class _Lockstep:
             start += len(cases)
         self.waiting = []
         self.ready.notify_all()
+
+
+class _Stopped(Exception):
+    """A search's request after the searches were stopped (meeting_batch interrupted)."""
 
 
 def _search(case: Case, divergence: DivergenceKind, lo: float, hi: float,

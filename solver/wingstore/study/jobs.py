@@ -26,7 +26,13 @@ _LOG = logging.getLogger("wingstore")
 
 def run(job: Callable[..., str], *args: Any) -> None:
     """Run ``job(*args)`` with logging to its log file (the last argument); the line it
-    returns goes to the log.  A CaseError is one line on stderr and exit status 1."""
+    returns goes to the log.  A CaseError is one line on stderr and exit status 1.
+
+    The scripts of workflow/ restore SIGINT's default action before they import this
+    module: Ctrl-C reaches every job (one process group), and Snakemake relays what a job
+    prints, so a KeyboardInterrupt would show a traceback of whatever the job was doing
+    (imports, mostly) for every running job.  Killed by the signal, a job writes nothing
+    more (its output goes through a temporary name, files.write_result)."""
     logging.basicConfig(filename=args[-1], level=logging.INFO, force=True)
     try:
         _LOG.info(job(*args[:-1]))
