@@ -631,14 +631,13 @@ def _item8c_grid(data: Datasets) -> tuple[str, bool]:
             f"{f0:.2f} Hz"), first / f0 < 0.5
 
 
-#: The flutter claims checked again on the doublet-lattice studies: item -> the check
-#: (the claim's own where it reads only DLM_STUDIES' names; 8b and 8c from the sweep grid).
-DLM_CLAIMS: dict[str, Check] = {"7": _item7, "8a": _item8a, "8b": _item8b_grid,
-                                "8c": _item8c_grid, "9a": _item9a, "9b": _item9b,
-                                "9c": _item9c}
-#: The strip-theory study each DLM check needs.
-_DLM_NEEDS = {"7": "table1_goland", "8a": _S11, "8b": _S11, "8c": _S11, "9a": _S13,
-              "9b": _S13, "9c": _S13}
+#: The flutter claims checked again on the doublet-lattice studies: item -> (the study
+#: whose lattice twin the check reads, the check: the claim's own where it reads only
+#: DLM_STUDIES' names; 8b and 8c from the sweep grid).
+DLM_CLAIMS: dict[str, tuple[str, Check]] = {
+    "7": ("table1_goland", _item7), "8a": (_S11, _item8a), "8b": (_S11, _item8b_grid),
+    "8c": (_S11, _item8c_grid), "9a": (_S13, _item9a), "9b": (_S13, _item9b),
+    "9c": (_S13, _item9c)}
 
 
 def check_all(data: Datasets) -> list[Claim]:
@@ -658,8 +657,9 @@ def check_all(data: Datasets) -> list[Claim]:
         else:
             verdict, reason = why(data)
         with_dlm = ""
-        if item in DLM_CLAIMS and _DLM_NEEDS[item] in dlm:
-            text, holds = DLM_CLAIMS[item](dlm)
+        needs, dlm_check = DLM_CLAIMS.get(item, (None, None))
+        if needs in dlm:
+            text, holds = dlm_check(dlm)
             with_dlm = ("holds" if holds else "does not hold") + ": " + text
         out.append(Claim(item, figures, paper, ours, verdict, reason, with_dlm))
     return out
