@@ -21,6 +21,7 @@ import pytest
 import xarray as xr
 import yaml
 
+import wingstore
 from tests.conftest import ROOT, SNAKEMAKE, copy_workflow, run_snakemake
 from wingstore.study import gather
 from wingstore.study.config import load
@@ -206,6 +207,8 @@ def test_figures_match_baselines(workdir):
         assert result is None, result
 
 
+#: Where the package's source files are (frames of a traceback through it name them).
+PACKAGE = str(Path(wingstore.__file__).resolve().parent) + os.sep
 #: The pipeline's entry point for `make figures` (workflow/run: stale-lock safe, resumes).
 RUN = ROOT / "workflow" / "run"
 
@@ -242,12 +245,12 @@ def interrupt_after_some_chunks(where: Path, sig: signal.Signals) -> dict[Path, 
     assert proc.returncode != 0
     assert not (where / "reports" / "index.html").exists()
     if sig == signal.SIGINT:  # Ctrl-C: workflow/run ends in one line of its own, above it
-        # Snakemake's account of the jobs it cancelled, and no traceback through this
-        # project's code: the jobs die of the signal (workflow/scripts); one can only come
-        # from Snakemake's preamble of a job script, before the script's first line
+        # Snakemake's account of the jobs it cancelled, and no traceback through the
+        # package: the jobs die of the signal (workflow/scripts); one can only come from
+        # Snakemake's preamble of a job script, before the script's first line
         assert proc.returncode == 130, err[-3000:]
         assert err.rstrip("\n").splitlines()[-1].startswith("wingstore: interrupted"), err
-        assert not re.search(r'File "[^"]*(wingstore|workflow/scripts)/', err), err[-3000:]
+        assert not re.search(f'File "{re.escape(PACKAGE)}', err), err[-3000:]
     # a job killed between writing its file and Snakemake noting it done is redone
     incomplete = {base64.urlsafe_b64decode(p.name).decode()
                   for p in (where / ".snakemake" / "incomplete").glob("*")}

@@ -31,8 +31,10 @@ def run(job: Callable[..., str], *args: Any) -> None:
     The scripts of workflow/ restore SIGINT's default action before they import this
     module: Ctrl-C reaches every job (one process group), and Snakemake relays what a job
     prints, so a KeyboardInterrupt would show a traceback of whatever the job was doing
-    (imports, mostly) for every running job.  Killed by the signal, a job writes nothing
-    more (its output goes through a temporary name, files.write_result)."""
+    (imports, mostly) for every running job.  Killed by the signal, a job leaves no part
+    of its output under the output's name (files.write_result writes a temporary name,
+    then renames), at most that hidden temporary file, as kill -9 would; the next run
+    writes over it."""
     logging.basicConfig(filename=args[-1], level=logging.INFO, force=True)
     try:
         _LOG.info(job(*args[:-1]))
