@@ -305,7 +305,9 @@ def test_a_vanished_pair_is_followed_on_the_real_axis():
         sigma = _pk_sigma(model, root, v)
         assert sigma[-1] < 1e-12 * sigma[0]
     assert before.imag > 30.0
-    assert np.abs(data.frequency_hz[[at[205.0], at[210.0]], 0]).max() < 1e-9
+    # on the axis exactly: the complex solve's roundoff in Im p (about 1e-16 |p|, machine
+    # dependent) is not reported as a frequency
+    assert (data.frequency_hz[[at[205.0], at[210.0]], 0] == 0.0).all()
 
     def scaled(z):  # sigma_min(T) / |p|^2 at 205 m/s, as docs/theory.md measures it
         return _pk_sigma(model, complex(*z), 205.0)[-1] / abs(complex(*z)) ** 2

@@ -56,6 +56,10 @@ TIGHT_DAMPING_RATIO = 0.5
 K_QUASI_STATIC = 0.01
 #: Relative frequency below which a root is static (a divergence, not flutter).
 STATIC_ROOT = 1e-3
+#: |Im p| / |p| below which a root lies on the real axis: the complex solve leaves a real
+#: root an imaginary part of roundoff (about 1e-16 relative), which differs between
+#: machines' BLAS kernels, so it is set to 0.
+ON_AXIS = 1e-12
 #: A Newton correction below sqrt(QUADRATIC tol) also ends the iteration: the next one would
 #: be about K |p| QUADRATIC tol with K |p| (second derivative over first) below 20 for 99 % of
 #: the roots of the Goland studies (docs/theory.md, section 8) ...
@@ -315,6 +319,8 @@ class _Stack:
         lower = p.imag < 0
         p[lower], x[lower], dp[lower], dx[lower] = (p[lower].conj(), x[lower].conj(),
                                                     dp[lower].conj(), dx[lower].conj())
+        axis = np.abs(p.imag) <= ON_AXIS * np.abs(p)  # and a real root's tangent is real
+        p[axis], dp[axis] = p[axis].real, dp[axis].real
         norm = np.linalg.norm(x, axis=1)[:, None]
         return (p.reshape(L, n), (x / norm).reshape(L, n, r), done.reshape(L, n),
                 dp.reshape(L, n), (dx / norm).reshape(L, n, r))
