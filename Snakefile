@@ -7,6 +7,8 @@ from snakemake.utils import min_version
 
 from wingstore.case import CaseError
 from wingstore.study.config import load
+from wingstore.study.jobs import (figure_job, gather_job, report_job, run_in_process,
+                                  table1_job)
 
 min_version("9.0")
 
@@ -31,7 +33,11 @@ wildcard_constraints:
     chunk="[0-9]+",
     plot="[A-Za-z_][A-Za-z0-9_]*",
 
-# On a cluster (profiles/slurm) only the solves are submitted; the rest is quick.
+# On a cluster (profiles/slurm) only the solves are submitted; the rest is quick.  It runs in
+# threads of this process (run: blocks, wingstore.study.jobs.run_in_process), which imports
+# xarray and matplotlib once for all those jobs instead of once a job (about 1 s each).
+# Snakemake runs run: blocks so beside a cluster executor and with --force-use-threads
+# (workflow/run passes it); without, it starts one more Snakemake for each such job.
 localrules: gather, figure, table1, report, all
 
 

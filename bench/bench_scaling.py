@@ -11,7 +11,7 @@ study over sweep x R (as bench/bench_pipeline.py):
   (group jobs of the profile's group-components chunks, counted in the same output);
 - gather: synthetic chunk files (the real variables and attributes of one solved point,
   repeated) read back and gathered by ``wingstore.study.gather`` into one Dataset, as
-  workflow/scripts/gather.py does, then written.
+  the gather job does (``wingstore.study.jobs.gather_job``), then written.
 
 Usage: ``.venv/bin/python bench/bench_scaling.py [--points N ...] [--chunk-sizes C ...]``
 (after ``make test`` has installed the environment).  Each row is one run.

@@ -36,8 +36,8 @@ def goland() -> dict[str, Any]:
 
 def run_snakemake(where: Path, *args: str) -> subprocess.CompletedProcess:
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-    return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "--configfile=config/ci.yaml",
-                           "all", *args], cwd=where,
+    return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "--force-use-threads",
+                           "--configfile=config/ci.yaml", "all", *args], cwd=where,
                           env=env, capture_output=True, text=True, timeout=600)
 
 

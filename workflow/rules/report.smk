@@ -1,4 +1,5 @@
-# Stage 2: figures (config plots), Table 1 and the report, from the gathered studies.
+# Stage 2: figures (config plots), Table 1 and the report, from the gathered studies, in
+# threads of Snakemake's process (the Snakefile).
 rule figure:
     input:
         unpack(plot_studies),
@@ -10,8 +11,9 @@ rule figure:
     params:
         spec=lambda wildcards: json.dumps(CONFIG.plots[wildcards.plot], sort_keys=True),
         digests=lambda wildcards: digests(plot_studies(wildcards)),
-    script:
-        "../scripts/figure.py"
+    run:
+        run_in_process(figure_job, wildcards.plot, params.spec, dict(input.items()),
+                       params.digests, output.png, log[0])
 
 
 rule table1:
@@ -24,8 +26,9 @@ rule table1:
     params:
         roles=CONFIG.table1,
         digests=digests(CONFIG.table1.values()),
-    script:
-        "../scripts/table1.py"
+    run:
+        run_in_process(table1_job, params.roles, dict(input.items()), params.digests, output[0],
+                       log[0])
 
 
 rule report:
@@ -41,5 +44,7 @@ rule report:
     params:
         plots=json.dumps(CONFIG.plots, sort_keys=True),
         digests=digests(CONFIG.studies),
-    script:
-        "../scripts/report.py"
+    run:
+        run_in_process(report_job, params.plots, list(input.figures), list(input.table1),
+                       list(input.studies), params.digests, output.page, output.summary,
+                       log[0])

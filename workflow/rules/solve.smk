@@ -43,5 +43,6 @@ rule gather:
     params:
         definition=study_definition,
         digest=study_digest,
-    script:
-        "../scripts/gather.py"
+    run:
+        run_in_process(gather_job, wildcards.study, params.definition, params.digest,
+                       list(input), output[0], log[0])

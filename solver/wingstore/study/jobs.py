@@ -1,9 +1,11 @@
-"""The pipeline's jobs, one function per rule, called by the thin scripts of workflow/.
+"""The pipeline's jobs, one function per rule, called by the rules of workflow/ (the solve
+jobs through a thin script each, the light ones in Snakemake's process).
 
 Each reads only result files that carry the digest of the study definition it expects
-(:func:`wingstore.study.files.read_result`) and writes atomically.  :func:`run` logs to
-the job's log file and turns a mistake found while running (a foreign or corrupt file)
-into one line ``wingstore: error: ...`` and a non-zero exit, not a traceback.
+(:func:`wingstore.study.files.read_result`) and writes atomically.  :func:`run` and
+:func:`run_in_process` log to the job's log file and turn a mistake found while running
+(a foreign or corrupt file) into one line ``wingstore: error: ...`` and a failed job, not a
+traceback.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ from __future__ import annotations
 import json
 import logging
 import sys
+import threading
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -19,14 +22,19 @@ from ..case import CaseError
 from .files import read_result, write_result, write_text
 from .sweep import Study, gather
 
-__all__ = ["figure_job", "gather_job", "report_job", "run", "solve_job", "table1_job"]
+__all__ = ["figure_job", "gather_job", "report_job", "run", "run_in_process", "solve_job",
+           "table1_job"]
 
 _LOG = logging.getLogger("wingstore")
+#: One job at a time in Snakemake's process: netCDF4 (HDF5) and matplotlib are not
+#: thread-safe (two figure jobs reading at once failed with "NetCDF: Can't open HDF5
+#: attribute", or crashed the process), and the GIL would serialize them anyway.
+_IN_PROCESS = threading.Lock()
 
 
 def run(job: Callable[..., str], *args: Any) -> None:
-    """Run ``job(*args)`` with logging to its log file (the last argument); the line it
-    returns goes to the log.  A CaseError is one line on stderr and exit status 1.
+    """Run ``job(*args)`` in a script of its own (the solve jobs), logging to its log file
+    (the last argument); a CaseError is one line on stderr and exit status 1.
 
     The scripts of workflow/ restore SIGINT's default action before they import this
     module: Ctrl-C reaches every job (one process group), and Snakemake relays what a job
@@ -36,12 +44,42 @@ def run(job: Callable[..., str], *args: Any) -> None:
     then renames), at most that hidden temporary file, as kill -9 would; the next run
     writes over it."""
     logging.basicConfig(filename=args[-1], level=logging.INFO, force=True)
-    try:
-        _LOG.info(job(*args[:-1]))
-    except CaseError as exc:
-        _LOG.error("%s", exc)
-        print(f"wingstore: error: {exc}", file=sys.stderr)
+    if not _attempt(job, args, _LOG):
         sys.exit(1)
+
+
+def run_in_process(job: Callable[..., str], *args: Any) -> None:
+    """:func:`run` for the light jobs (gather, figures, Table 1, the report): run: blocks,
+    which Snakemake runs in a thread of its own process, where xarray and matplotlib are
+    imported once for all of them.  The log goes through a handler of its own (the root
+    logger is Snakemake's), one job at a time (_IN_PROCESS), and a mistake raises
+    SpawnedJobError, Snakemake's "the job failed and has said why": no traceback is added
+    to the line."""
+    from snakemake.exceptions import SpawnedJobError
+
+    log = logging.Logger("wingstore")
+    handler = logging.FileHandler(args[-1])
+    handler.setFormatter(logging.Formatter(logging.BASIC_FORMAT))
+    log.addHandler(handler)
+    try:
+        with _IN_PROCESS:
+            done = _attempt(job, args, log)
+    finally:
+        handler.close()
+    if not done:
+        raise SpawnedJobError()
+
+
+def _attempt(job: Callable[..., str], args: tuple, log: logging.Logger) -> bool:
+    """``job(*args[:-1])``, the line it returns logged; False after a CaseError, logged
+    and printed as one line ``wingstore: error: ...``."""
+    try:
+        log.info(job(*args[:-1]))
+    except CaseError as exc:
+        log.error("%s", exc)
+        print(f"wingstore: error: {exc}", file=sys.stderr)
+        return False
+    return True
 
 
 def solve_job(name: str, definition: str, points: Sequence[int], whole: bool,
