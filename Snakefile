@@ -7,8 +7,6 @@ from snakemake.utils import min_version
 
 from wingstore.case import CaseError
 from wingstore.study.config import load
-from wingstore.study.jobs import (figure_job, gather_job, report_job, run_in_process,
-                                  table1_job)
 
 min_version("9.0")
 
@@ -37,7 +35,8 @@ wildcard_constraints:
 # threads of this process (run: blocks, wingstore.study.jobs.run_in_process), which imports
 # xarray and matplotlib once for all those jobs instead of once a job (about 1 s each).
 # Snakemake runs run: blocks so beside a cluster executor and with --force-use-threads
-# (workflow/run passes it); without, it starts one more Snakemake for each such job.
+# (workflow/run passes it); without, it starts one more Snakemake for each such job.  Each
+# block imports its job: a run that checks the config, or has nothing to do, needs no xarray.
 localrules: gather, figure, table1, report, all
 
 

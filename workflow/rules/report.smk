@@ -12,6 +12,8 @@ rule figure:
         spec=lambda wildcards: json.dumps(CONFIG.plots[wildcards.plot], sort_keys=True),
         digests=lambda wildcards: digests(plot_studies(wildcards)),
     run:
+        from wingstore.study.jobs import figure_job, run_in_process
+
         run_in_process(figure_job, wildcards.plot, params.spec, dict(input.items()),
                        params.digests, output.png, log[0])
 
@@ -27,6 +29,8 @@ rule table1:
         roles=CONFIG.table1,
         digests=digests(CONFIG.table1.values()),
     run:
+        from wingstore.study.jobs import run_in_process, table1_job
+
         run_in_process(table1_job, params.roles, dict(input.items()), params.digests, output[0],
                        log[0])
 
@@ -45,6 +49,8 @@ rule report:
         plots=json.dumps(CONFIG.plots, sort_keys=True),
         digests=digests(CONFIG.studies),
     run:
+        from wingstore.study.jobs import report_job, run_in_process
+
         run_in_process(report_job, params.plots, list(input.figures), list(input.table1),
                        list(input.studies), params.digests, output.page, output.summary,
                        log[0])

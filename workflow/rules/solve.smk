@@ -44,5 +44,7 @@ rule gather:
         definition=study_definition,
         digest=study_digest,
     run:
+        from wingstore.study.jobs import gather_job, run_in_process
+
         run_in_process(gather_job, wildcards.study, params.definition, params.digest,
                        list(input), output[0], log[0])
