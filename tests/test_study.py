@@ -427,3 +427,47 @@ def test_meeting_batch_interrupted_stops_every_search(monkeypatch):
         signal.signal(signal.SIGINT, handler)
     assert rounds == [14, 2]  # the scan of both searches, then the round under way
     assert threading.active_count() == before
+
+
+def test_light_jobs_in_snakemakes_process_run_one_at_a_time(tmp_path, capsys):
+    """The light jobs run in threads of Snakemake's process (jobs.run_in_process, started
+    together as Snakemake starts them): they never overlap (netCDF4 and matplotlib are not
+    thread-safe; two figure jobs at once crashed that process), each logs its line to its
+    own file, and a CaseError is one line on stderr and SpawnedJobError (Snakemake's "the
+    job failed and said why"), no traceback."""
+    import time
+
+    from snakemake.exceptions import SpawnedJobError
+
+    from wingstore.case import CaseError
+    from wingstore.study.jobs import run_in_process
+
+    inside, most, count = [0], [0], threading.Lock()
+
+    def job(name: str) -> str:
+        with count:
+            inside[0] += 1
+            most[0] = max(most[0], inside[0])
+        time.sleep(0.05)
+        with count:
+            inside[0] -= 1
+        return f"job {name}"
+
+    threads = [threading.Thread(target=run_in_process, args=(job, n, str(tmp_path / f"{n}.log")))
+               for n in "abc"]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert most[0] == 1
+    assert [(tmp_path / f"{n}.log").read_text() for n in "abc"] == [
+        f"INFO:wingstore:job {n}\n" for n in "abc"]
+
+    def foreign() -> str:
+        raise CaseError("results/x.nc: not a readable result file")
+
+    with pytest.raises(SpawnedJobError):
+        run_in_process(foreign, str(tmp_path / "x.log"))
+    assert capsys.readouterr().err == "wingstore: error: results/x.nc: not a readable result file\n"
+    assert (tmp_path / "x.log").read_text() == (
+        "ERROR:wingstore:results/x.nc: not a readable result file\n")
