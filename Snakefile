@@ -31,13 +31,14 @@ wildcard_constraints:
     chunk="[0-9]+",
     plot="[A-Za-z_][A-Za-z0-9_]*",
 
-# On a cluster (profiles/slurm) only the solves are submitted; the rest is quick.  It runs in
-# threads of this process (run: blocks, wingstore.study.jobs.run_in_process), which imports
-# xarray and matplotlib once for all those jobs instead of once a job (about 1 s each).
+# On a cluster (profiles/slurm) only the solves are submitted, but for the quick studies of
+# one chunk (workflow/rules/solve.smk); the rest is quick.  It runs in threads of this
+# process (run: blocks, wingstore.study.jobs.run_in_process), which imports xarray,
+# matplotlib and the solvers once for all those jobs instead of once a job (about 1 s each).
 # Snakemake runs run: blocks so beside a cluster executor and with --force-use-threads
 # (workflow/run passes it); without, it starts one more Snakemake for each such job.  Each
 # block imports its job: a run that checks the config, or has nothing to do, needs no xarray.
-localrules: gather, figure, table1, report, all
+localrules: solve_quick, gather, figure, table1, report, all
 
 
 include: "workflow/rules/common.smk"

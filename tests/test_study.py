@@ -432,9 +432,11 @@ def test_meeting_batch_interrupted_stops_every_search(monkeypatch):
 def test_light_jobs_in_snakemakes_process_run_one_at_a_time(tmp_path, capsys):
     """The light jobs run in threads of Snakemake's process (jobs.run_in_process, started
     together as Snakemake starts them): they never overlap (netCDF4 and matplotlib are not
-    thread-safe; two figure jobs at once crashed that process), each logs its line to its
-    own file, and a CaseError is one line on stderr and SpawnedJobError (Snakemake's "the
-    job failed and said why"), no traceback."""
+    thread-safe; two figure jobs at once crashed that process), each logs its line and what
+    the package logs meanwhile (a quick study's not-converged points) to its own file and
+    nowhere else, and a CaseError is one line on stderr and SpawnedJobError (Snakemake's
+    "the job failed and said why"), no traceback."""
+    import logging
     import time
 
     from snakemake.exceptions import SpawnedJobError
@@ -448,20 +450,32 @@ def test_light_jobs_in_snakemakes_process_run_one_at_a_time(tmp_path, capsys):
         with count:
             inside[0] += 1
             most[0] = max(most[0], inside[0])
+        logging.getLogger("wingstore.study").warning("point %s: not converged", name)
         time.sleep(0.05)
         with count:
             inside[0] -= 1
         return f"job {name}"
 
-    threads = [threading.Thread(target=run_in_process, args=(job, n, str(tmp_path / f"{n}.log")))
-               for n in "abc"]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert most[0] == 1
+    class Seen(logging.Handler):  # what reaches the root logger (Snakemake's)
+        def emit(self, record: logging.LogRecord) -> None:
+            seen.append(record.getMessage())
+
+    seen: list[str] = []
+    root = logging.getLogger()
+    root.addHandler(handler := Seen())
+    try:
+        threads = [threading.Thread(target=run_in_process,
+                                    args=(job, n, str(tmp_path / f"{n}.log"))) for n in "abc"]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    finally:
+        root.removeHandler(handler)
+    assert most[0] == 1 and seen == []
     assert [(tmp_path / f"{n}.log").read_text() for n in "abc"] == [
-        f"INFO:wingstore:job {n}\n" for n in "abc"]
+        f"WARNING:wingstore.study:point {n}: not converged\nINFO:wingstore:job {n}\n"
+        for n in "abc"]
 
     def foreign() -> str:
         raise CaseError("results/x.nc: not a readable result file")

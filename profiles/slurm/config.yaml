@@ -29,6 +29,7 @@ default-resources:
 set-threads:
   solve_chunk: 1
   solve_study: 1
+  solve_quick: 1
   gather: 1
   figure: 1
   table1: 1
@@ -49,6 +50,9 @@ set-resources:
   # The rules below are localrules (the Snakefile): they run on the submitting host, and
   # these values matter only if one of them is ever taken out of localrules.  gather
   # holds a whole study in memory (a few times its results/<study>.nc).
+  solve_quick:  # a study of one chunk of a quick analysis (no speed march)
+    mem_mb: 1500
+    runtime: 30
   gather:
     mem_mb: 4000
     runtime: 30

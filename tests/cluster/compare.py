@@ -71,7 +71,8 @@ def check(workdir: Path) -> tuple[int, list[str]]:
     elif local := [name for name in submitted if not _remote(name)]:
         problems.append(
             f"went to Slurm but should run locally: {', '.join(local)} "
-            "(the Snakefile needs `localrules: gather, figure, table1, report, all`)")
+            "(the Snakefile needs `localrules: solve_quick, gather, figure, table1, report, "
+            "all`)")
     else:
         logs = list(slurm_logs.rglob("*.log"))
         print(f"compare: only the solves went to Slurm ({', '.join(submitted)}); "

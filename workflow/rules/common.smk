@@ -4,10 +4,14 @@
 import json
 import re
 
+from wingstore.study import ANALYSES
 
-def study_names(several_chunks):
-    """A wildcard pattern matching the studies of one chunk, or of several."""
-    names = [n for n in CONFIG.studies if (CONFIG.chunks(n) > 1) == several_chunks]
+
+def study_names(several_chunks, quick=False):
+    """A wildcard pattern matching the studies of several chunks, or those of one chunk
+    whose analysis is quick (or not: wingstore.study.ANALYSES)."""
+    names = [n for n in CONFIG.studies if (CONFIG.chunks(n) > 1) == several_chunks
+             and (several_chunks or ANALYSES[CONFIG.studies[n].analysis].quick == quick)]
     return "|".join(map(re.escape, names)) or "(?!)"
 
 
@@ -18,6 +22,11 @@ def study_definition(wildcards):
 
 def study_digest(wildcards):
     return CONFIG.studies[wildcards.study].digest
+
+
+#: The params of a study of one chunk, solved and gathered by one job.
+WHOLE_STUDY = dict(definition=study_definition, digest=study_digest,
+                   points=lambda wildcards: [0, CONFIG.studies[wildcards.study].size])
 
 
 def chunk_files(wildcards):

@@ -1,6 +1,7 @@
 # Stage 1: solve each chunk of a study's points (a process each: they run in parallel and
 # go to the cluster), then gather the chunks into one dataset.  A study of one chunk is
-# solved and written by one job (half the jobs, and Snakemake's cost is per job).
+# solved and written by one job (half the jobs, and Snakemake's cost is per job); one of a
+# quick analysis (no speed march) in Snakemake's own process, as the light jobs are.
 rule solve_chunk:
     output:
         "results/{study}/chunk-{chunk}.nc",
@@ -24,11 +25,25 @@ rule solve_study:
     wildcard_constraints:
         study=study_names(several_chunks=False),
     params:
-        definition=study_definition,
-        digest=study_digest,
-        points=lambda wildcards: [0, CONFIG.studies[wildcards.study].size],
+        **WHOLE_STUDY,
     script:
         "../scripts/solve_chunk.py"
+
+
+rule solve_quick:
+    output:
+        "results/{study}.nc",
+    log:
+        "logs/solve/{study}.log",
+    wildcard_constraints:
+        study=study_names(several_chunks=False, quick=True),
+    params:
+        **WHOLE_STUDY,
+    run:
+        from wingstore.study.jobs import run_in_process, solve_job
+
+        run_in_process(solve_job, wildcards.study, params.definition, params.points, True,
+                       output[0], log[0])
 
 
 rule gather:

@@ -172,6 +172,10 @@ class Analysis:
     #: Many points at once (the batched solvers), the same answers as ``evaluate`` each.
     evaluate_many: Callable[[Sequence[Case], Mapping[str, Any]],
                             list[tuple[dict[str, Any], str]]] | None = None
+    #: No speed march: milliseconds a point (a doublet-lattice table aside), so a study of
+    #: one chunk is solved in Snakemake's own process, not in a job of its own
+    #: (workflow/rules/solve.smk).
+    quick: bool = False
     defaults: dict[str, Any] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -377,21 +381,21 @@ ANALYSES: dict[str, Analysis] = {
          "heave_shape": Output(("mode", "span"), "1", "mode shape: heave h/b of the elastic "
                                "axis, the larger of max abs(h)/b and max abs(theta) scaled "
                                "to 1", "h/b")},
-        _modes),
+        _modes, quick=True),
     "static": Analysis(
         "static aeroelastic response theta_eff/theta_0 (wingstore.static_response)",
         {"pressure_ratio": Option(0.7, "q_n / (q_n)_div", _pressure_ratio)},
         {"theta_eff_ratio": Output(("eta",), "1", "effective over rigid angle of attack "
                                    "theta_eff/theta_0", "θ_eff/θ_0"),
          "pressure": Output((), "Pa", "normal dynamic pressure q_n of the response", "q_n")},
-        _static),
+        _static, quick=True),
     "divergence": Analysis(
         "static divergence of Eq. 18, or of the vortex lattice with aero.unsteady: dlm "
         "(wingstore.divergence)", {},
         {"divergence_pressure": Output((), "Pa", "divergence pressure q_n (normal to the "
                                        "reference axis), Eq. 18", "(q_n)_div"),
          "divergence_speed": Output((), _MS, "static divergence speed, Eq. 18", "V_D")},
-        _divergence),
+        _divergence, quick=True),
     "flutter": Analysis(
         "p-k flutter and the divergence speeds (wingstore.flutter)",
         {"max_speed": _MAX_SPEED},

@@ -49,23 +49,30 @@ def run(job: Callable[..., str], *args: Any) -> None:
 
 
 def run_in_process(job: Callable[..., str], *args: Any) -> None:
-    """:func:`run` for the light jobs (gather, figures, Table 1, the report): run: blocks,
-    which Snakemake runs in a thread of its own process, where xarray and matplotlib are
-    imported once for all of them.  The log goes through a handler of its own (the root
-    logger is Snakemake's), one job at a time (_IN_PROCESS), and a mistake raises
-    SpawnedJobError, Snakemake's "the job failed and has said why": no traceback is added
-    to the line."""
+    """:func:`run` for the light jobs (gather, figures, Table 1, the report, and the
+    solves of quick studies of one chunk): run: blocks, which Snakemake runs in a thread of
+    its own process, where xarray, matplotlib and the solvers are imported once for all of
+    them.  One job at a time (_IN_PROCESS).  Its log file gets the job's line and what the
+    package logs meanwhile (a point that failed or did not converge), through a handler on
+    the package's logger, which meanwhile passes nothing on to the root logger
+    (Snakemake's).  A mistake raises SpawnedJobError, Snakemake's "the job failed and has
+    said why": no traceback is added to the line."""
     from snakemake.exceptions import SpawnedJobError
 
-    log = logging.Logger("wingstore")
-    handler = logging.FileHandler(args[-1])
-    handler.setFormatter(logging.Formatter(logging.BASIC_FORMAT))
-    log.addHandler(handler)
-    try:
-        with _IN_PROCESS:
-            done = _attempt(job, args, log)
-    finally:
-        handler.close()
+    with _IN_PROCESS:
+        handler = logging.FileHandler(args[-1])
+        handler.setFormatter(logging.Formatter(logging.BASIC_FORMAT))
+        level, propagate = _LOG.level, _LOG.propagate
+        _LOG.addHandler(handler)
+        _LOG.setLevel(logging.INFO)
+        _LOG.propagate = False
+        try:
+            done = _attempt(job, args, _LOG)
+        finally:
+            _LOG.removeHandler(handler)
+            _LOG.setLevel(level)
+            _LOG.propagate = propagate
+            handler.close()
     if not done:
         raise SpawnedJobError()
 
