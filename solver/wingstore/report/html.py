@@ -132,8 +132,9 @@ def status_html(studies: Mapping[str, xr.Dataset]) -> str:
     rows = [(name, str(sum(c.values())), *(str(c[k]) for k in STATUS))
             for name, c in counts.items()]
     return ("<h2 id='status'>Point status</h2><p>Failed and not-converged points are named, "
-            "with the reason, in the solve logs (logs/solve/&lt;study&gt;/); the figures "
-            "mark them.</p>" + _rows(("study", "points", *STATUS), rows))
+            "with the reason, in the solve logs (logs/solve/&lt;study&gt;.log, or "
+            "logs/solve/&lt;study&gt;/chunk-NNNN.log for a study of several chunks); the "
+            "figures mark them.</p>" + _rows(("study", "points", *STATUS), rows))
 
 
 def _image(path: Path) -> str:
