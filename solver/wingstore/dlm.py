@@ -166,13 +166,23 @@ def aerogrid(corners: np.ndarray) -> dict:
 def _aic(grid: dict, mach: float, kappa: float) -> np.ndarray:
     """A = VLM.calc_Ajj + DLM.calc_Ajj (normalwash per delta cp), k = kappa = w / V in 1/m
     (panelaero's k); Q_jj = -A^-1 (theory.md Eq. T7b.4)."""
-    vlm, dlm = _panelaero()
+    steady = _steady_aic(grid, mach)
+    return steady + _oscillatory_aic(grid, mach, kappa) if kappa != 0.0 else steady
+
+
+def _steady_aic(grid: dict, mach: float) -> np.ndarray:
+    """VLM.calc_Ajj, complex: the steady vortex lattice."""
+    vlm, _ = _panelaero()
     with np.errstate(all="ignore"):  # panelaero divides by zero on purpose (self terms)
         # deep copies: calc_Ajj scales x by 1/beta in the grid it is given (VLM.py l.34-36)
-        a = vlm.calc_Ajj(copy.deepcopy(grid), mach)[0].astype(complex)
-        if kappa != 0.0:  # the DLM part is the oscillatory increment only
-            a += dlm.calc_Ajj(copy.deepcopy(grid), mach, kappa)
-    return a
+        return vlm.calc_Ajj(copy.deepcopy(grid), mach)[0].astype(complex)
+
+
+def _oscillatory_aic(grid: dict, mach: float, kappa: float) -> np.ndarray:
+    """DLM.calc_Ajj: the doublet lattice's oscillatory increment on the steady lattice."""
+    _, dlm = _panelaero()
+    with np.errstate(all="ignore"):
+        return dlm.calc_Ajj(copy.deepcopy(grid), mach, kappa)
 
 
 def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
@@ -195,13 +205,7 @@ def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
     pair of these grids does either (receivers sit mid-strip, at 3/4 of a box's chord).
     The lattice is planar, so the relative dihedral that calc_Ajj forms from the sending
     boxes alone is zero, as it is in the whole lattice."""
-    ns = mesh.spanwise
-    rows = _offsets(mesh.chordwise)
-    own = (np.arange(ns), np.arange(ns),  # the lattice's own strips, each pair as it is
-           *np.meshgrid(np.arange(ns), np.arange(ns), indexing="ij"))
-    equal = np.allclose(np.diff(mesh.stations), 1.0 / ns, rtol=0.0, atol=1e-12)
-    a = (_block(planform, mesh, kappa, rows, _offsets(ns) if equal else own, mirror=False)
-         + _block(planform, mesh, kappa, rows, own, mirror=True))
+    a = _block(planform, mesh, kappa, mirror=False) + _block(planform, mesh, kappa, mirror=True)
     return a.reshape(mesh.boxes, mesh.boxes)
 
 
@@ -216,14 +220,34 @@ def _offsets(count: int) -> tuple[np.ndarray, ...]:
     return np.arange(m) - (count - 1), -m * np.arange(m), offset % m, offset // m
 
 
-def _block(planform: Planform, mesh: Mesh, kappa: float, rows: tuple[np.ndarray, ...],
-           strips: tuple[np.ndarray, ...], mirror: bool) -> np.ndarray:
-    """A_RR (or with ``mirror`` A_RL) as (b, a, d, c): receiving strip and row, sending
-    strip and row; ``rows`` and ``strips`` as :func:`_offsets` gives them."""
+@lru_cache(maxsize=2 * CACHE_ENTRIES // len(K_GRID))  # both blocks of each table in memory
+def _block_lattice(planform: Planform, mesh: Mesh, mirror: bool
+                   ) -> tuple[dict, tuple[np.ndarray, ...], tuple[np.ndarray, ...], np.ndarray]:
+    """The grid of receiving points and sending boxes of A_RR (or with ``mirror`` A_RL)
+    that calc_Ajj takes, the row and strip positions of :func:`_offsets` it stands for, and
+    its steady vortex-lattice part, which is the same at every k of a table (read-only)."""
+    ns = mesh.spanwise
+    rows = _offsets(mesh.chordwise)
+    equal = np.allclose(np.diff(mesh.stations), 1.0 / ns, rtol=0.0, atol=1e-12)
+    if equal and not mirror:
+        strips = _offsets(ns)
+    else:  # the lattice's own strips, each pair as it is
+        strips = (np.arange(ns), np.arange(ns),
+                  *np.meshgrid(np.arange(ns), np.arange(ns), indexing="ij"))
     points = aerogrid(lattice(planform, mesh, rows[0], strips[0]))
     boxes = lattice(planform, mesh, rows[1], strips[1])
-    g = _aic({**aerogrid(_mirror(boxes) if mirror else boxes), "offset_j": points["offset_j"],
-              "N": points["N"]}, mesh.mach, kappa)
+    grid = {**aerogrid(_mirror(boxes) if mirror else boxes), "offset_j": points["offset_j"],
+            "N": points["N"]}
+    steady = _steady_aic(grid, mesh.mach)
+    steady.flags.writeable = False
+    return grid, rows, strips, steady
+
+
+def _block(planform: Planform, mesh: Mesh, kappa: float, mirror: bool) -> np.ndarray:
+    """A_RR (or with ``mirror`` A_RL) as (b, a, d, c): receiving strip and row, sending
+    strip and row."""
+    grid, rows, strips, steady = _block_lattice(planform, mesh, mirror)
+    g = steady + _oscillatory_aic(grid, mesh.mach, kappa) if kappa != 0.0 else steady.copy()
     g = g.reshape(strips[0].size, rows[0].size, strips[1].size, rows[1].size)
     return g[strips[2][:, None, :, None], rows[2][None, :, None, :],
              strips[3][:, None, :, None], rows[3][None, :, None, :]]
@@ -237,8 +261,13 @@ def _cache_file(planform: Planform, mesh: Mesh, kappa: float) -> Path | None:
     folder = os.environ.get(CACHE_ENV)
     if not folder:
         return None
-    text = repr((planform, mesh, float(kappa), version("panelaero"), _SOURCE))
+    text = repr((planform, mesh, float(kappa), _panelaero_version(), _SOURCE))
     return Path(folder) / f"qsym-{hashlib.sha256(text.encode()).hexdigest()[:32]}.npy"
+
+
+@lru_cache(maxsize=1)
+def _panelaero_version() -> str:
+    return version("panelaero")  # importlib.metadata reads the installed files: 1 ms
 
 
 @lru_cache(maxsize=CACHE_ENTRIES)

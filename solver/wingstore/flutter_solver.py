@@ -26,7 +26,7 @@ from .aero import UnsteadyAero, aerodynamics
 from .case import DEFAULT_MAX_SPEED, Case, CaseError, load_case
 from .static import divergence
 from .structure import Galerkin
-from .vibration import bending_stiffness, character, modes
+from .vibration import character, galerkin_modes
 
 __all__ = ["DEFAULT_MAX_SPEED", "VG", "Crossing", "Flutter", "flutter", "flutter_batch", "vg",
            "vg_batch"]
@@ -141,10 +141,10 @@ class _Model:
     def __init__(self, case: Case):
         self.case = case
         gal = Galerkin(case)
-        nat = modes(case)
+        nat = galerkin_modes(gal)
         self.labels = nat.labels
         # bending strain energy in modal coordinates (the modal stiffness is omega0^2)
-        self.bending = nat.vectors.T @ bending_stiffness(gal) @ nat.vectors
+        self.bending = nat.vectors.T @ gal.bending_stiffness @ nat.vectors
         self.omega0 = 2.0 * np.pi * nat.frequencies_hz
         self.w2 = self.omega0**2
         self.aero = aerodynamics(gal, nat.vectors)

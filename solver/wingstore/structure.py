@@ -315,6 +315,17 @@ class Galerkin:
                 terms += [(s, a, a), (s, b, b), (sign * s, a, b), (sign * s, b, a)]
         return self.integral(terms)
 
+    @cached_property
+    def bending_stiffness(self) -> np.ndarray:
+        """The bending part of :attr:`stiffness`: EI f2'^2 and the bending shear
+        S_b (f2 + h')^2 of docs/theory.md Eq. T2.2."""
+        p = self.plate
+        k_bend = self.integral([(p.bending, "dpsi", "dpsi")])
+        if not self.kirchhoff:
+            k_bend = k_bend + self.integral([(p.bending_shear, a, b) for a in ("psi", "dh")
+                                             for b in ("psi", "dh")])
+        return k_bend
+
     def store_maps(self, store: Store) -> tuple[np.ndarray, np.ndarray]:
         """Rows mapping the unknowns onto a store's heave at its c.g. and its pitch.
 

@@ -73,21 +73,10 @@ def label_modes(bending_share: np.ndarray) -> tuple[str, ...]:
     return tuple(out)
 
 
-def bending_stiffness(gal: Galerkin) -> np.ndarray:
-    """The bending part of the strain-energy matrix: EI f2'^2 and the bending shear
-    S_b (f2 + h')^2 of docs/theory.md Eq. T2.2."""
-    p = gal.plate
-    k_bend = gal.integral([(p.bending, "dpsi", "dpsi")])
-    if not gal.kirchhoff:
-        k_bend = k_bend + gal.integral([(p.bending_shear, a, b) for a in ("psi", "dh")
-                                        for b in ("psi", "dh")])
-    return k_bend
-
-
 def bending_energy_share(gal: Galerkin, vectors: np.ndarray) -> np.ndarray:
     """Share of bending in the strain energy of each column of ``vectors``."""
     total = np.einsum("ij,ik,kj->j", vectors, gal.stiffness, vectors)
-    bend = np.einsum("ij,ik,kj->j", vectors, bending_stiffness(gal), vectors)
+    bend = np.einsum("ij,ik,kj->j", vectors, gal.bending_stiffness, vectors)
     return np.clip(bend / total, 0.0, 1.0)
 
 
@@ -113,8 +102,13 @@ def modes(case: Case | dict, count: int | None = None) -> Modes:
     >>> m.labels  # the 38.8 Hz mode holds more torsion than bending strain energy
     ('1st bending', '1st torsion', '2nd torsion')
     """
-    case = load_case(case)
-    gal = Galerkin(case)
+    return galerkin_modes(Galerkin(load_case(case)), count)
+
+
+def galerkin_modes(gal: Galerkin, count: int | None = None) -> Modes:
+    """:func:`modes` of the case of ``gal`` in that discretisation (a solver that has
+    assembled it already)."""
+    case = gal.case
     mu, vec = scipy.linalg.eigh(gal.mass, gal.stiffness)
     order = np.argsort(mu)[::-1]
     mu, vec = mu[order], vec[:, order]
