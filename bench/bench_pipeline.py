@@ -3,7 +3,9 @@ build (`snakemake -n`) of a 100 000-point study, and the test suite as `make tes
 it.  Prints a table with issue 12's targets; asserts nothing.  Then the solve work of
 each study of config/config.yaml in one process (``Study.run`` chunk by chunk, as the
 jobs call it, the doublet lattice's tables computed afresh in an empty cache folder):
-what the DAG from clean costs beside its jobs' start-up.
+what the DAG from clean costs beside its jobs' start-up; beside it ``Study.work``, the
+estimate from which the pipeline solves the studies of at most IN_PROCESS_SECONDS in
+Snakemake's own process.
 
 Usage: ``.venv/bin/python bench/bench_pipeline.py [--points N] [--no-tests]`` (after
 ``make test`` has installed the environment).  Each row is one run (the DAG from clean
@@ -99,12 +101,15 @@ def study_work() -> None:
             start = time.perf_counter()
             for first in range(0, study.size, size):
                 study.run(first, min(first + size, study.size))
-            times[name] = (study.size, config.chunks(name), time.perf_counter() - start)
-    print(f"\n{'study (config/config.yaml)':<34}  {'points':>6}  {'jobs':>4}  {'solve s':>8}")
-    for name, (points, jobs, seconds) in sorted(times.items(), key=lambda t: -t[1][2]):
-        print(f"{name:<34}  {points:>6}  {jobs:>4}  {seconds:>8.1f}")
+            times[name] = (study.size, config.chunks(name), time.perf_counter() - start,
+                           study.work)
+    print(f"\n{'study (config/config.yaml)':<34}  {'points':>6}  {'jobs':>4}  {'solve s':>8}"
+          f"  {'estimate s':>10}")
+    for name, (points, jobs, seconds, work) in sorted(times.items(), key=lambda t: -t[1][2]):
+        print(f"{name:<34}  {points:>6}  {jobs:>4}  {seconds:>8.1f}  {work:>10.2f}")
     print(f"{'all':<34}  {sum(t[0] for t in times.values()):>6}  "
-          f"{sum(t[1] for t in times.values()):>4}  {sum(t[2] for t in times.values()):>8.1f}")
+          f"{sum(t[1] for t in times.values()):>4}  {sum(t[2] for t in times.values()):>8.1f}"
+          f"  {sum(t[3] for t in times.values()):>10.2f}")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ import signal
 import subprocess
 import sys
 import threading
+import typing
 from pathlib import Path
 
 import numpy as np
@@ -369,6 +370,26 @@ def test_point_check_can_be_skipped_for_cluster_job_steps():
         study.check_points()
     with pytest.raises(wingstore.CaseError, match=r"studies\.s\.analysis"):
         Study.from_config("s", {**cfg, "analysis": "flutterr"}, check_points=False)
+
+
+def test_study_work_is_its_points_times_the_analysis_cost_by_aerodynamic_model():
+    """Study.work, from which the pipeline picks the studies it solves in Snakemake's own
+    process: each point costs its analysis' point_seconds for its aero.unsteady, whether
+    the model is the base's or an axis (Table 1's [strip, dlm])."""
+    cost = ANALYSES["flutter"].point_seconds
+    sweeps = {"wing.sweep": [-20.0, -10.0, 0.0]}
+    strip = Study.from_config("s", {"analysis": "flutter", "base": goland_dict(),
+                                    "axes": sweeps})
+    assert strip.work == pytest.approx(3 * cost["strip"], rel=1e-12)
+    lattice = Study.from_config("s", {"analysis": "flutter", "base": {
+        **goland_dict(), "aero": {"unsteady": "dlm"}}, "axes": sweeps})
+    assert lattice.work == pytest.approx(3 * cost["dlm"], rel=1e-12)
+    both = Study.from_config("s", {"analysis": "flutter", "base": goland_dict(),
+                                   "axes": {**sweeps, "aero.unsteady": ["strip", "dlm"]}})
+    assert both.work == pytest.approx(3 * (cost["strip"] + cost["dlm"]), rel=1e-12)
+    assert cost["dlm"] > 10 * cost["strip"]  # the lattice's tables
+    models = set(typing.get_args(wingstore.case.Unsteady))  # every aero.unsteady allowed
+    assert all(set(a.point_seconds) == models for a in ANALYSES.values())
 
 
 def test_every_output_is_declared_once_with_units_and_its_dims():

@@ -4,14 +4,14 @@
 import json
 import re
 
-from wingstore.study import ANALYSES
+from wingstore.study import IN_PROCESS_SECONDS
 
 
 def study_names(several_chunks, quick=False):
     """A wildcard pattern matching the studies of several chunks, or those of one chunk
-    whose analysis is quick (or not: wingstore.study.ANALYSES)."""
+    that are quick, estimated to cost no more than a job's start-up (or not)."""
     names = [n for n in CONFIG.studies if (CONFIG.chunks(n) > 1) == several_chunks
-             and (several_chunks or ANALYSES[CONFIG.studies[n].analysis].quick == quick)]
+             and (several_chunks or (CONFIG.studies[n].work <= IN_PROCESS_SECONDS) == quick)]
     return "|".join(map(re.escape, names)) or "(?!)"
 
 

@@ -1,7 +1,8 @@
 # Stage 1: solve each chunk of a study's points (a process each: they run in parallel and
 # go to the cluster), then gather the chunks into one dataset.  A study of one chunk is
-# solved and written by one job (half the jobs, and Snakemake's cost is per job); one of a
-# quick analysis (no speed march) in Snakemake's own process, as the light jobs are.
+# solved and written by one job (half the jobs, and Snakemake's cost is per job); a quick
+# one, estimated to cost less than such a job's start-up (Study.work), in Snakemake's own
+# process, as the light jobs are.
 rule solve_chunk:
     output:
         "results/{study}/chunk-{chunk}.nc",

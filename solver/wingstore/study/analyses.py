@@ -172,10 +172,11 @@ class Analysis:
     #: Many points at once (the batched solvers), the same answers as ``evaluate`` each.
     evaluate_many: Callable[[Sequence[Case], Mapping[str, Any]],
                             list[tuple[dict[str, Any], str]]] | None = None
-    #: No speed march: milliseconds a point (a doublet-lattice table aside), so a study of
-    #: one chunk is solved in Snakemake's own process, not in a job of its own
-    #: (workflow/rules/solve.smk).
-    quick: bool = False
+    #: Solve time of one point on one core, s, by ``aero.unsteady``: in a batch, with a
+    #: doublet-lattice point's own tables (no two points sharing a planform); measured,
+    #: docs/scaling.md.  From it Study.work, which decides the studies of one chunk that
+    #: are solved in Snakemake's own process (workflow/rules/solve.smk).
+    point_seconds: Mapping[str, float] = field(kw_only=True)
     defaults: dict[str, Any] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -381,21 +382,21 @@ ANALYSES: dict[str, Analysis] = {
          "heave_shape": Output(("mode", "span"), "1", "mode shape: heave h/b of the elastic "
                                "axis, the larger of max abs(h)/b and max abs(theta) scaled "
                                "to 1", "h/b")},
-        _modes, quick=True),
+        _modes, point_seconds={"strip": 0.001, "dlm": 0.001}),
     "static": Analysis(
         "static aeroelastic response theta_eff/theta_0 (wingstore.static_response)",
         {"pressure_ratio": Option(0.7, "q_n / (q_n)_div", _pressure_ratio)},
         {"theta_eff_ratio": Output(("eta",), "1", "effective over rigid angle of attack "
                                    "theta_eff/theta_0", "θ_eff/θ_0"),
          "pressure": Output((), "Pa", "normal dynamic pressure q_n of the response", "q_n")},
-        _static, quick=True),
+        _static, point_seconds={"strip": 0.003, "dlm": 0.015}),
     "divergence": Analysis(
         "static divergence of Eq. 18, or of the vortex lattice with aero.unsteady: dlm "
         "(wingstore.divergence)", {},
         {"divergence_pressure": Output((), "Pa", "divergence pressure q_n (normal to the "
                                        "reference axis), Eq. 18", "(q_n)_div"),
          "divergence_speed": Output((), _MS, "static divergence speed, Eq. 18", "V_D")},
-        _divergence, quick=True),
+        _divergence, point_seconds={"strip": 0.002, "dlm": 0.006}),
     "flutter": Analysis(
         "p-k flutter and the divergence speeds (wingstore.flutter)",
         {"max_speed": _MAX_SPEED},
@@ -409,7 +410,7 @@ ANALYSES: dict[str, Analysis] = {
          "flutter_speed_parameter": Output((), "1", "flutter speed parameter, w_alpha the "
                                            "uncoupled torsion frequency (docs/theory.md "
                                            "section 10)", "λ_F = V_F/(b ω_α)")},
-        _flutter, _flutter_many),
+        _flutter, _flutter_many, point_seconds={"strip": 0.025, "dlm": 0.9}),
     "vg": Analysis(
         "frequency and damping of the p-k roots against speed (wingstore.vg)",
         {"speeds": Option({"start": 5.0, "stop": 400.0, "num": 80}, "flight speeds, m/s: "
@@ -424,7 +425,7 @@ ANALYSES: dict[str, Analysis] = {
          "speed_parameter": Output(("speed",), "1", "speed parameter, w_alpha the uncoupled "
                                    "torsion frequency (docs/theory.md section 10)",
                                    "λ = V/(b ω_α)")},
-        _vg, _vg_many),
+        _vg, _vg_many, point_seconds={"strip": 0.1, "dlm": 1.0}),
     "meeting": Analysis(
         "sweep at which flutter meets divergence (wingstore.meeting.meeting)",
         {"divergence": Option("dynamic", "the divergence speed met: 'dynamic' (p = 0) or "
@@ -436,7 +437,7 @@ ANALYSES: dict[str, Analysis] = {
          "meeting_speed": Output((), _MS, "divergence speed at the meeting", "V_F = V_D"),
          "meeting_gap": Output((), "1", "|V_F - V_D| / V_D at the meeting (0: they meet)"),
          **_FLUTTER_OUTPUTS},
-        _meeting, _meeting_many),
+        _meeting, _meeting_many, point_seconds={"strip": 0.8, "dlm": 15.0}),
 }
 
 

@@ -42,9 +42,16 @@ from ..case import Case, CaseError, did_you_mean, join_path, load_case, resolve_
 from .analyses import ANALYSES, DIMS, STATUS, axis_values
 from .files import cf_attrs
 
-__all__ = ["MAX_POINTS", "NAME_PATTERN", "Study", "dim_name", "gather", "mode_branch"]
+__all__ = ["IN_PROCESS_SECONDS", "MAX_POINTS", "NAME_PATTERN", "Study", "dim_name", "gather",
+           "mode_branch"]
 
 _LOG = logging.getLogger("wingstore.study")
+
+#: A study of one chunk whose estimated work (Study.work) is at most this is solved in
+#: Snakemake's own process (rule solve_quick), not in a job of its own: about what such a
+#: job costs in start-up alone (Python, numpy, scipy, xarray, netCDF and Snakemake's
+#: script preamble, 1.0-1.3 s on the 2-core machine of docs/scaling.md).
+IN_PROCESS_SECONDS = 1.0
 
 #: Largest number of points of one study (the product of its axes' lengths), checked
 #: before any case is built.  At about 0.1 ms a point for the check alone, a million
@@ -208,6 +215,16 @@ class Study:
     @property
     def dims(self) -> tuple[str, ...]:
         return tuple(a.dim for a in self.axes)
+
+    @property
+    def work(self) -> float:
+        """Estimated solve time of every point on one core, s: the analysis'
+        point_seconds by each point's ``aero.unsteady``."""
+        cost = ANALYSES[self.analysis].point_seconds
+        family = next((a for a in self.axes if a.key == "aero.unsteady"), None)
+        if family is None:
+            return self.size * cost[self.base["aero"]["unsteady"]]
+        return self.size / len(family.values) * sum(cost[v] for v in family.values.tolist())
 
     def case(self, index: int) -> Case:
         """The validated case of point ``index`` (C order over the axes)."""
