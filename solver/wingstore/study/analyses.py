@@ -382,21 +382,21 @@ ANALYSES: dict[str, Analysis] = {
          "heave_shape": Output(("mode", "span"), "1", "mode shape: heave h/b of the elastic "
                                "axis, the larger of max abs(h)/b and max abs(theta) scaled "
                                "to 1", "h/b")},
-        _modes, point_seconds={"strip": 0.001, "dlm": 0.001}),
+        _modes, point_seconds={"strip": 0.004, "dlm": 0.004}),
     "static": Analysis(
         "static aeroelastic response theta_eff/theta_0 (wingstore.static_response)",
         {"pressure_ratio": Option(0.7, "q_n / (q_n)_div", _pressure_ratio)},
         {"theta_eff_ratio": Output(("eta",), "1", "effective over rigid angle of attack "
                                    "theta_eff/theta_0", "θ_eff/θ_0"),
          "pressure": Output((), "Pa", "normal dynamic pressure q_n of the response", "q_n")},
-        _static, point_seconds={"strip": 0.003, "dlm": 0.015}),
+        _static, point_seconds={"strip": 0.011, "dlm": 0.02}),
     "divergence": Analysis(
         "static divergence of Eq. 18, or of the vortex lattice with aero.unsteady: dlm "
         "(wingstore.divergence)", {},
         {"divergence_pressure": Output((), "Pa", "divergence pressure q_n (normal to the "
                                        "reference axis), Eq. 18", "(q_n)_div"),
          "divergence_speed": Output((), _MS, "static divergence speed, Eq. 18", "V_D")},
-        _divergence, point_seconds={"strip": 0.002, "dlm": 0.006}),
+        _divergence, point_seconds={"strip": 0.009, "dlm": 0.012}),
     "flutter": Analysis(
         "p-k flutter and the divergence speeds (wingstore.flutter)",
         {"max_speed": _MAX_SPEED},
