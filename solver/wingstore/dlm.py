@@ -163,11 +163,18 @@ def aerogrid(corners: np.ndarray) -> dict:
     }
 
 
-def _aic(grid: dict, mach: float, kappa: float) -> np.ndarray:
+def _aic(grid: dict, mach: float, kappa: float, steady: np.ndarray | None = None
+         ) -> np.ndarray:
     """A = VLM.calc_Ajj + DLM.calc_Ajj (normalwash per delta cp), k = kappa = w / V in 1/m
-    (panelaero's k); Q_jj = -A^-1 (theory.md Eq. T7b.4)."""
-    steady = _steady_aic(grid, mach)
-    return steady + _oscillatory_aic(grid, mach, kappa) if kappa != 0.0 else steady
+    (panelaero's k); Q_jj = -A^-1 (theory.md Eq. T7b.4).  ``steady``: the VLM part of this
+    grid, if computed already (it does not depend on k)."""
+    if steady is None:
+        steady = _steady_aic(grid, mach)
+    if kappa == 0.0:
+        return steady
+    _, dlm = _panelaero()
+    with np.errstate(all="ignore"):  # the DLM part is the oscillatory increment only
+        return steady + dlm.calc_Ajj(copy.deepcopy(grid), mach, kappa)
 
 
 def _steady_aic(grid: dict, mach: float) -> np.ndarray:
@@ -176,13 +183,6 @@ def _steady_aic(grid: dict, mach: float) -> np.ndarray:
     with np.errstate(all="ignore"):  # panelaero divides by zero on purpose (self terms)
         # deep copies: calc_Ajj scales x by 1/beta in the grid it is given (VLM.py l.34-36)
         return vlm.calc_Ajj(copy.deepcopy(grid), mach)[0].astype(complex)
-
-
-def _oscillatory_aic(grid: dict, mach: float, kappa: float) -> np.ndarray:
-    """DLM.calc_Ajj: the doublet lattice's oscillatory increment on the steady lattice."""
-    _, dlm = _panelaero()
-    with np.errstate(all="ignore"):
-        return dlm.calc_Ajj(copy.deepcopy(grid), mach, kappa)
 
 
 def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
@@ -247,8 +247,8 @@ def _block(planform: Planform, mesh: Mesh, kappa: float, mirror: bool) -> np.nda
     """A_RR (or with ``mirror`` A_RL) as (b, a, d, c): receiving strip and row, sending
     strip and row."""
     grid, rows, strips, steady = _block_lattice(planform, mesh, mirror)
-    g = steady + _oscillatory_aic(grid, mesh.mach, kappa) if kappa != 0.0 else steady.copy()
-    g = g.reshape(strips[0].size, rows[0].size, strips[1].size, rows[1].size)
+    g = _aic(grid, mesh.mach, kappa, steady).reshape(strips[0].size, rows[0].size,
+                                                     strips[1].size, rows[1].size)
     return g[strips[2][:, None, :, None], rows[2][None, :, None, :],
              strips[3][:, None, :, None], rows[3][None, :, None, :]]
 
