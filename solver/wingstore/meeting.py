@@ -23,7 +23,6 @@ import scipy.optimize
 
 from .case import Case, CaseError, load_case
 from .flutter_solver import Flutter, flutter_batch
-from .static import divergence as static_divergence
 
 __all__ = ["DivergenceKind", "Meeting", "meeting", "meeting_batch"]
 
@@ -55,10 +54,12 @@ class Meeting:
     flutter: Flutter | None
 
 
-def _divergence_speed(case: Case, solution: Flutter, kind: DivergenceKind) -> float | None:
+def _divergence_speed(solution: Flutter, kind: DivergenceKind) -> float | None:
+    # the flutter solution carries both (its static one is Eq. 18 of the case without its
+    # stores, which do not enter it: the same number to the bit)
     if kind == "dynamic":
         return solution.divergence_speed_m_s
-    return static_divergence(case).speed_m_s
+    return solution.static_divergence_speed_m_s
 
 
 def meeting(case: Case | dict, divergence: DivergenceKind = "dynamic",
@@ -184,8 +185,8 @@ def _search(case: Case, divergence: DivergenceKind, lo: float, hi: float,
     def solve(sweeps: list[float]) -> None:
         """V_F - V_D at each sweep, m/s (signed infinities where one is missing)."""
         cases = [case.replace("wing.sweep", float(s)) for s in sweeps]
-        for sweep, at, solution in zip(sweeps, cases, solve_all(cases), strict=True):
-            v_d = _divergence_speed(at, solution, divergence)
+        for sweep, solution in zip(sweeps, solve_all(cases), strict=True):
+            v_d = _divergence_speed(solution, divergence)
             v_f = solution.flutter_speed_m_s
             value = (math.inf if v_f is None else v_f) - (math.inf if v_d is None else v_d)
             solved[sweep] = (0.0 if math.isnan(value) else value, solution, v_d)
