@@ -36,8 +36,10 @@ def goland() -> dict[str, Any]:
 
 def run_snakemake(where: Path, *args: str) -> subprocess.CompletedProcess:
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+    # the flags workflow/run passes (its locking and messages are tested on their own)
     return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "--force-use-threads",
-                           "--configfile=config/ci.yaml", "all", *args], cwd=where,
+                           "--resources", "in_process=1", "--configfile=config/ci.yaml",
+                           "all", *args], cwd=where,
                           env=env, capture_output=True, text=True, timeout=600)
 
 

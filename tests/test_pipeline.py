@@ -119,7 +119,8 @@ def test_bad_study_stops_before_any_job(tmp_path):
 
 def test_every_study_of_the_paper_config_is_valid(tmp_path):
     """config/config.yaml (the full pipeline) passes the same checks before any job, and is
-    what the Snakefile reads by default."""
+    what the Snakefile reads by default.  Its solve jobs start longest first (priority:
+    their Study.work), after the jobs of Snakemake's process, which ask for in_process."""
     full = load([ROOT / "config" / "config.yaml"])
     assert all(s.size > 0 for s in full.studies.values())
     copy_workflow(tmp_path)
@@ -129,6 +130,17 @@ def test_every_study_of_the_paper_config_is_valid(tmp_path):
     for name in full.studies:  # a study of several chunks is solved chunk by chunk
         assert f"results/{name}.nc" in dry.stdout
         assert (f"results/{name}/chunk-0000.nc" in dry.stdout) == (full.chunks(name) > 1)
+    jobs = re.findall(r"^rule (\w+):\n(?:    .*\n)*?    wildcards: study=(\S+)\n"
+                      r"    priority: (\S+)\n    resources: (.*)$", dry.stdout, re.M)
+    assert {name for _, name, _, _ in jobs} == set(full.studies)
+    longest = max(study.work for study in full.studies.values())
+    for rule, name, priority, resources in jobs:
+        light = rule == "solve_quick"
+        assert ("in_process=1" in resources) == light, (rule, resources)
+        if light:
+            assert float(priority) > longest, (name, priority)
+        else:
+            assert float(priority) == pytest.approx(full.studies[name].work, rel=1e-12)
 
 
 def test_report_is_one_file_with_every_figure_and_table1(workdir):

@@ -41,6 +41,24 @@ def chunk_range(wildcards):
     return [start, min(start + size, CONFIG.studies[wildcards.study].size)]
 
 
+#: Priority of the jobs run in Snakemake's process (run: blocks): above every solve job's,
+#: so that each starts as soon as its input is ready and they fill in beside the solves
+#: instead of queueing up at the end, where they run one at a time (run_in_process) on one
+#: of the cores.  Their resource in_process, which workflow/run and profiles/slurm limit to
+#: 1, keeps a second one from taking a core only to wait for the first.
+IN_PROCESS_PRIORITY = 1e9
+
+
+def solve_priority(wildcards):
+    """A solve job's estimated work, s (Study.work): the longest start first, so that the
+    last to finish are short (longest-processing-time-first scheduling)."""
+    study = CONFIG.studies[wildcards.study]
+    if "chunk" not in wildcards.keys():
+        return study.work
+    start, stop = chunk_range(wildcards)
+    return study.work * (stop - start) / study.size
+
+
 def plot_studies(wildcards):
     """Named input function: the gathered studies a plot reads."""
     names = {layer["study"] for layer in CONFIG.plots[wildcards.plot]["layers"]}

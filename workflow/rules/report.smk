@@ -11,6 +11,9 @@ rule figure:
     params:
         spec=lambda wildcards: json.dumps(CONFIG.plots[wildcards.plot], sort_keys=True),
         digests=lambda wildcards: digests(plot_studies(wildcards)),
+    priority: IN_PROCESS_PRIORITY
+    resources:
+        in_process=1,
     run:
         from wingstore.study.jobs import figure_job, run_in_process
 
@@ -28,6 +31,9 @@ rule table1:
     params:
         roles=CONFIG.table1,
         digests=digests(CONFIG.table1.values()),
+    priority: IN_PROCESS_PRIORITY
+    resources:
+        in_process=1,
     run:
         from wingstore.study.jobs import run_in_process, table1_job
 
@@ -48,6 +54,9 @@ rule report:
     params:
         plots=json.dumps(CONFIG.plots, sort_keys=True),
         digests=digests(CONFIG.studies),
+    priority: IN_PROCESS_PRIORITY
+    resources:
+        in_process=1,
     run:
         from wingstore.study.jobs import report_job, run_in_process
 

@@ -2,7 +2,7 @@
 # go to the cluster), then gather the chunks into one dataset.  A study of one chunk is
 # solved and written by one job (half the jobs, and Snakemake's cost is per job); a quick
 # one, estimated to cost less than such a job's start-up (Study.work), in Snakemake's own
-# process, as the light jobs are.
+# process, as the light jobs are.  The longest jobs are started first (solve_priority).
 rule solve_chunk:
     output:
         "results/{study}/chunk-{chunk}.nc",
@@ -10,6 +10,7 @@ rule solve_chunk:
         "logs/solve/{study}/chunk-{chunk}.log",
     wildcard_constraints:
         study=study_names(several_chunks=True),
+    priority: solve_priority
     params:
         definition=study_definition,
         digest=study_digest,
@@ -25,6 +26,7 @@ rule solve_study:
         "logs/solve/{study}.log",
     wildcard_constraints:
         study=study_names(several_chunks=False),
+    priority: solve_priority
     params:
         **WHOLE_STUDY,
     script:
@@ -40,6 +42,9 @@ rule solve_quick:
         study=study_names(several_chunks=False, quick=True),
     params:
         **WHOLE_STUDY,
+    priority: IN_PROCESS_PRIORITY
+    resources:
+        in_process=1,
     run:
         from wingstore.study.jobs import run_in_process, solve_job
 
@@ -59,6 +64,9 @@ rule gather:
     params:
         definition=study_definition,
         digest=study_digest,
+    priority: IN_PROCESS_PRIORITY
+    resources:
+        in_process=1,
     run:
         from wingstore.study.jobs import gather_job, run_in_process
 
