@@ -106,6 +106,19 @@ def test_checking_a_config_imports_no_solver_xarray_or_matplotlib():
         wingstore.nope  # noqa: B018
 
 
+def test_a_strip_theory_flutter_solve_imports_no_doublet_lattice_or_optimizer():
+    """A solve job of strip-theory flutter points starts without scipy.optimize (through
+    scipy.interpolate, the doublet lattice's spline, or the assignment of the start roots:
+    0.2-0.3 s of every such job), and still gives the flutter answer."""
+    code = ("import sys, wingstore; from wingstore.study.jobs import solve_job; "
+            "f = wingstore.flutter(wingstore.goland_case()); "
+            "print(round(f.flutter_speed_m_s, 1), sorted({'scipy.optimize', "
+            "'scipy.interpolate', 'wingstore.dlm', 'panelaero'} & set(sys.modules)))")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                          text=True, check=True)
+    assert done.stdout.strip() == "137.0 []"
+
+
 def test_meeting_study_finds_where_flutter_meets_divergence():
     """The meeting analysis: V_F = V_D at the sweep it reports, to its tolerance."""
     study = Study.from_config("meet", {"analysis": "meeting", "base": goland_dict(),

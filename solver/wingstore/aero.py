@@ -10,13 +10,16 @@ from __future__ import annotations
 
 import math
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.special
 
-from . import dlm
 from .case import Case
 from .structure import Galerkin
+
+if TYPE_CHECKING:
+    from .dlm import DLMAero
 
 __all__ = ["UnsteadyAero", "aerodynamic_offset", "aerodynamics", "lift_slope", "static_aero",
            "theodorsen", "theodorsen_derivative"]
@@ -57,6 +60,8 @@ def static_aero(gal: Galerkin) -> tuple[np.ndarray, np.ndarray]:
     """
     case = gal.case
     if case.aero.unsteady == "dlm":
+        from . import dlm  # on first use: its spline imports scipy.interpolate (0.2 s)
+
         return dlm.static_aero(gal)
     fields, w = gal.quadrature
     scale = case.wing.chord * lift_slope(case) * w
@@ -307,9 +312,11 @@ class _StripKernel:
         return coef
 
 
-def aerodynamics(gal: Galerkin, basis: np.ndarray) -> UnsteadyAero | dlm.DLMAero:
+def aerodynamics(gal: Galerkin, basis: np.ndarray) -> UnsteadyAero | DLMAero:
     """The case's harmonic aerodynamics in the reduced ``basis`` (``aero.unsteady``):
     strip theory (:class:`UnsteadyAero`) or the doublet lattice (:class:`dlm.DLMAero`)."""
     if gal.case.aero.unsteady == "dlm":
+        from . import dlm  # as in static_aero
+
         return dlm.DLMAero(gal, basis)
     return UnsteadyAero(gal, basis)

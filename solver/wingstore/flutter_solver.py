@@ -20,7 +20,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.optimize
 
 from .aero import UnsteadyAero, aerodynamics
 from .case import DEFAULT_MAX_SPEED, Case, CaseError, load_case
@@ -158,8 +157,17 @@ class _Model:
         # does not vanish with V (docs/theory.md, section 8); the march starts from them.
         added = self.aero.matrix(np.array([1.0]), 0.0)[0].real  # Q = w^2 M_a at V = 0
         w2, vec = scipy.linalg.eigh(self.stiff, np.eye(self.r) + added)
-        rows, cols = scipy.optimize.linear_sum_assignment(-np.abs(vec) ** 2)
-        order = np.argsort(rows[np.argsort(cols)])  # start root matching natural mode j
+        # each start root's natural mode: its dominant one, which is the best one-to-one
+        # match (largest sum of |vec|^2) unless two share one; then scipy's assignment,
+        # imported only then (scipy.optimize costs a process 0.2 s)
+        weight = np.abs(vec) ** 2
+        mode = np.argmax(weight, axis=0)
+        if np.unique(mode).size < self.r:
+            from scipy.optimize import linear_sum_assignment
+
+            rows, cols = linear_sum_assignment(-weight)
+            mode = rows[np.argsort(cols)]
+        order = np.argsort(mode)  # start root matching natural mode j
         self.start_p = 1j * np.sqrt(w2[order])
         self.start_vec = (vec[:, order] / np.linalg.norm(vec[:, order], axis=0)).T
 
@@ -451,7 +459,8 @@ def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
     osc_cur = np.abs(p_cur.imag) > STATIC_ROOT * omega0
     twin_cur = np.zeros((L, r), dtype=bool)  # no root has left the real axis yet
     coin_cur, _ = _coincident(p_cur, vec_cur, twin_cur, twin_cur)
-    v_cur, v_prev, v_prev2 = np.zeros(L), np.zeros(L), np.zeros(L)
+    v_cur, v_prev = np.zeros(L), np.zeros(L)
+    steer_cur = _steers(p_cur, v_cur, b, cos)  # the roots that steer the next step
     points = np.ones(L, dtype=int)  # march points so far, V = 0 included
     min_step = 1e-6 * np.maximum(stops[:, -1], 1.0)
     step = np.minimum(stops[:, 0], FIRST_STEP * stops[:, -1])
@@ -500,7 +509,7 @@ def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
         # (the p-k equation is not analytic in p; docs/theory.md section 8).  So a root
         # that failed and did not steer the step starts once more on the other side of the
         # axis: off it by as much as it was predicted to move, or on it.
-        steered = _steers(pc, v0, b[a], cos[a])
+        steered = steer_cur[a]
         rows, cols = np.nonzero(~conv & ~steered & (points[a] >= 2)[:, None])
         if rows.size:
             start = guess[rows, cols]
@@ -555,11 +564,12 @@ def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
             hit = k[reached]
             out.stop_p[hit, at[hit]] = pk[reached]
             out.stop_ok[hit, at[hit]] = conv[i][reached] & ~coin[i][reached]
-        v_prev2[k], v_prev[k], v_cur[k] = v_prev[k], v_cur[k], v[i]
+        v_prev[k], v_cur[k] = v_cur[k], v[i]
         p_prev[k], d_prev[k] = p_cur[k], d_cur[k]
         p_cur[k], d_cur[k], vec_cur[k], dvec_cur[k] = pk, dp[i], veck, dvec[i]
         g_prev[k], g_cur[k] = g_cur[k], gk
         sign_cur[k], osc_cur[k], coin_cur[k], twin_cur[k] = sign, osc, coin[i], twin[i]
+        steer_cur[k] = tight[i]
         points[k] += 1
         at[k[reached]] += 1
         active = lanes[at < nstops]
