@@ -3,6 +3,8 @@ respected.  Each test works on a copy of the CI run of tests/test_pipeline.py.""
 
 from __future__ import annotations
 
+import importlib.machinery
+import importlib.util
 import os
 import shutil
 import signal
@@ -14,11 +16,12 @@ import pytest
 import xarray as xr
 import yaml
 
-from tests.conftest import SNAKEMAKE, copy_workflow, run_snakemake
+from tests.conftest import ROOT, SNAKEMAKE, copy_workflow, run_snakemake
 
 #: One worker runs this module (make test: pytest-xdist --dist loadgroup): it shares one
 #: run of the CI DAG (tests/conftest.py workdir) with test_pipeline*.py.
 pytestmark = pytest.mark.xdist_group("pipeline")
+RUN = ROOT / "workflow" / "run"
 RUN_ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1",
            "PATH": f"{SNAKEMAKE.parent}{os.pathsep}{os.environ['PATH']}"}
 
@@ -137,6 +140,23 @@ def test_the_wrapper_respects_a_live_snakemake_run(tmp_path):
     assert any((tmp_path / ".snakemake" / "locks").glob("*"))  # left behind by the kill
     again = run_wrapper(tmp_path, "--configfile=config/ci.yaml", "-n")
     assert again.returncode == 0, again.stderr
+
+
+@pytest.mark.parametrize(("args", "passed"), [
+    (["-c2", "all"], ["--resources", "in_process=1", "-c2", "all"]),
+    (["--resources", "mem_mb=900", "-n"], ["--resources", "in_process=1", "mem_mb=900", "-n"]),
+    (["--res=mem_mb=900"], ["--res", "mem_mb=900", "in_process=1"]),
+    (["--resources", "in_process=2"], ["--resources", "in_process=2"]),
+    (["--resources=in_process=2"], ["--resources=in_process=2"]),
+])
+def test_the_wrapper_adds_in_process_to_the_resources_given(args, passed):
+    """workflow/run limits the jobs of Snakemake's process to one at a time, also beside a
+    --resources of one's own, which would replace a second --resources: its own is kept
+    when it names in_process."""
+    loader = importlib.machinery.SourceFileLoader("workflow_run", str(RUN))
+    module = importlib.util.module_from_spec(importlib.util.spec_from_loader(loader.name, loader))
+    loader.exec_module(module)
+    assert module.with_in_process(args) == passed
 
 
 def test_study_limits_are_checked_before_anything_is_built(tmp_path):
