@@ -14,9 +14,9 @@ min_version("9.0")
 # wingstore reads the file itself (safely: no YAML tags, no YTE templates, no duplicate
 # keys) and checks everything that can be checked before a job: a mistake ends the run
 # here with one line "wingstore: error: ...".
+CONFIG_FILES = workflow.configfiles or ["config/config.yaml"]
 try:
-    CONFIG = load(workflow.configfiles or ["config/config.yaml"],
-                  check_points=workflow.is_main_process)
+    CONFIG = load(CONFIG_FILES, check_points=workflow.is_main_process)
 except CaseError as exc:
     sys.exit(f"wingstore: error: {exc}")
 

@@ -9,6 +9,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -157,6 +158,22 @@ def test_the_wrapper_adds_in_process_to_the_resources_given(args, passed):
     module = importlib.util.module_from_spec(importlib.util.spec_from_loader(loader.name, loader))
     loader.exec_module(module)
     assert module.with_in_process(args) == passed
+
+
+def test_a_solve_job_refuses_a_study_changed_after_the_run_was_planned(tmp_path):
+    """A solve job reads its study from the config file (workflow/scripts/solve_chunk.py):
+    one whose definition no longer has the digest the run was planned with is refused in
+    one line, and nothing is written."""
+    out, log = tmp_path / "out.nc", tmp_path / "solve.log"
+    done = subprocess.run([sys.executable, str(ROOT / "workflow" / "scripts" / "solve_chunk.py"),
+                           str(ROOT / "config" / "ci.yaml"), "fig02_goland", "0" * 64, "0",
+                           "2", "1", str(out), str(log)], capture_output=True, text=True,
+                          env=RUN_ENV, timeout=120, check=False)
+    assert done.returncode == 1
+    assert done.stderr.splitlines() == [
+        f"wingstore: error: {ROOT / 'config' / 'ci.yaml'}: study fig02_goland changed after "
+        "this run was planned; run the pipeline again"], done.stderr
+    assert not out.exists()
 
 
 def test_study_limits_are_checked_before_anything_is_built(tmp_path):

@@ -2,7 +2,9 @@
 # plain text (a study's canonical definition and its digest), so that Snakemake reruns
 # exactly the jobs whose study definition changed (--rerun-triggers params).
 import json
+import os
 import re
+import sys
 
 from wingstore.study import IN_PROCESS_SECONDS
 
@@ -22,6 +24,18 @@ def study_definition(wildcards):
 
 def study_digest(wildcards):
     return CONFIG.studies[wildcards.study].digest
+
+
+#: A solve job's command, but for its WHOLE flag, output and log (workflow/scripts/
+#: solve_chunk.py): the Python running Snakemake, and the config file read above, in which
+#: the job finds its study (params.definition is for Snakemake's rerun triggers).  The
+#: paths are variables, not text of the command, which Snakemake's rerun trigger "code"
+#: compares: a project moved elsewhere keeps its results.
+PYTHON = sys.executable
+SOLVE_SCRIPT = os.path.join(workflow.basedir, "workflow", "scripts", "solve_chunk.py")
+CONFIG_FILE = CONFIG_FILES[-1]
+SOLVE = ("{PYTHON:q} {SOLVE_SCRIPT:q} {CONFIG_FILE:q} {wildcards.study} {params.digest} "
+         "{params.points}")
 
 
 #: The params of a study of one chunk, solved and gathered by one job.

@@ -15,8 +15,8 @@ rule solve_chunk:
         definition=study_definition,
         digest=study_digest,
         points=chunk_range,
-    script:
-        "../scripts/solve_chunk.py"
+    shell:
+        SOLVE + " 0 {output:q} {log:q}"
 
 
 rule solve_study:
@@ -29,8 +29,8 @@ rule solve_study:
     priority: solve_priority
     params:
         **WHOLE_STUDY,
-    script:
-        "../scripts/solve_chunk.py"
+    shell:
+        SOLVE + " 1 {output:q} {log:q}"
 
 
 rule solve_quick:
@@ -48,7 +48,7 @@ rule solve_quick:
     run:
         from wingstore.study.jobs import run_in_process, solve_job
 
-        run_in_process(solve_job, wildcards.study, params.definition, params.points, True,
+        run_in_process(solve_job, CONFIG.studies[wildcards.study], params.points, True,
                        output[0], log[0])
 
 

@@ -22,8 +22,8 @@ from ..case import CaseError
 from .files import read_result, write_result, write_text
 from .sweep import Study, gather
 
-__all__ = ["figure_job", "gather_job", "report_job", "run", "run_in_process", "solve_job",
-           "table1_job"]
+__all__ = ["figure_job", "gather_job", "planned_study", "report_job", "run", "run_in_process",
+           "solve_job", "table1_job"]
 
 _LOG = logging.getLogger("wingstore")
 #: One job at a time in Snakemake's process: netCDF4 (HDF5) and matplotlib are not
@@ -89,14 +89,28 @@ def _attempt(job: Callable[..., str], args: tuple, log: logging.Logger) -> bool:
     return True
 
 
-def solve_job(name: str, definition: str, points: Sequence[int], whole: bool,
-              output: str) -> str:
+def solve_job(study: Study, points: Sequence[int], whole: bool, output: str) -> str:
     """Points ``start`` to ``stop`` of a study; ``whole``: all of them, gathered."""
-    study = Study.from_config(name, json.loads(definition), check_points=False)
     start, stop = points
     ds = study.run(start, stop)
     write_result(gather(study, [ds]) if whole else ds, output)
-    return f"study {name}: points {start} to {stop}"
+    return f"study {study.name}: points {start} to {stop}"
+
+
+def planned_study(config: str, name: str, digest: str) -> Study:
+    """Study ``name`` of config file ``config``, which must still be the study the run was
+    planned with (its ``digest``): a solve job in a process of its own reads it there
+    rather than from its command line, which a study's definition could overflow."""
+    from .config import resolve
+
+    raw = resolve(config)
+    studies = raw.get("studies") if isinstance(raw, Mapping) else None
+    study = (Study.from_config(name, studies[name], check_points=False)
+             if isinstance(studies, Mapping) and name in studies else None)
+    if study is None or study.digest != digest:
+        raise CaseError(f"{config}: study {name} changed after this run was planned; run "
+                        "the pipeline again")
+    return study
 
 
 def gather_job(name: str, definition: str, digest: str, chunks: Sequence[str],
