@@ -18,6 +18,7 @@ import xarray as xr
 import yaml
 
 from tests.conftest import ROOT, SNAKEMAKE, copy_workflow, run_snakemake
+from wingstore.study.config import load
 
 #: One worker runs this module (make test: pytest-xdist --dist loadgroup): it shares one
 #: run of the CI DAG (tests/conftest.py workdir) with test_pipeline*.py.
@@ -160,19 +161,28 @@ def test_the_wrapper_adds_in_process_to_the_resources_given(args, passed):
     assert module.with_in_process(args) == passed
 
 
-def test_a_solve_job_refuses_a_study_changed_after_the_run_was_planned(tmp_path):
+@pytest.mark.parametrize("planned", [False, True])
+def test_a_solve_job_refuses_a_changed_study_or_points_it_does_not_have(tmp_path, planned):
     """A solve job reads its study from the config file (workflow/scripts/solve_chunk.py):
-    one whose definition no longer has the digest the run was planned with is refused in
-    one line, and nothing is written."""
+    one whose definition no longer has the digest the run was planned with, or a chunk
+    past the study's last (a target asked for by name), is refused in one line, and
+    nothing is written."""
+    config = ROOT / "config" / "ci.yaml"
+    study = load([config], check_points=False).studies["fig02_goland"]
+    digest, points = (study.digest, [study.size, study.size + 3]) if planned else ("0" * 64,
+                                                                                   [0, 2])
     out, log = tmp_path / "out.nc", tmp_path / "solve.log"
     done = subprocess.run([sys.executable, str(ROOT / "workflow" / "scripts" / "solve_chunk.py"),
-                           str(ROOT / "config" / "ci.yaml"), "fig02_goland", "0" * 64, "0",
-                           "2", "1", str(out), str(log)], capture_output=True, text=True,
-                          env=RUN_ENV, timeout=120, check=False)
+                           str(config), "fig02_goland", digest, *map(str, points), "1",
+                           str(out), str(log)], capture_output=True, text=True, env=RUN_ENV,
+                          timeout=120, check=False)
     assert done.returncode == 1
-    assert done.stderr.splitlines() == [
-        f"wingstore: error: {ROOT / 'config' / 'ci.yaml'}: study fig02_goland changed after "
-        "this run was planned; run the pipeline again"], done.stderr
+    want = (f"studies.fig02_goland: no points {points[0]} to {points[1]}: the study has "
+            f"{study.size} points" if planned else
+            f"{config}: study fig02_goland changed after this run was planned; run the "
+            "pipeline again")
+    assert len(done.stderr.splitlines()) == 1, done.stderr
+    assert done.stderr.startswith(f"wingstore: error: {want}"), done.stderr
     assert not out.exists()
 
 

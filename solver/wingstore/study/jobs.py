@@ -92,6 +92,10 @@ def _attempt(job: Callable[..., str], args: tuple, log: logging.Logger) -> bool:
 def solve_job(study: Study, points: Sequence[int], whole: bool, output: str) -> str:
     """Points ``start`` to ``stop`` of a study; ``whole``: all of them, gathered."""
     start, stop = points
+    if not 0 <= start < stop <= study.size:  # a chunk target past the study's last chunk
+        raise CaseError(f"studies.{study.name}: no points {start} to {stop}: the study has "
+                        f"{study.size} points (results/{study.name}/chunk-NNNN.nc, chunk_size "
+                        "points each)")
     ds = study.run(start, stop)
     write_result(gather(study, [ds]) if whole else ds, output)
     return f"study {study.name}: points {start} to {stop}"
