@@ -2,7 +2,7 @@
 gathered into its labelled dataset right away) and write it atomically.
 
 A command of its own rather than a Snakemake script, whose preamble (Snakemake's imports
-and its job object) cost every solve job about 0.27 s (docs/scaling.md).  Arguments:
+and its job object) cost every solve job about 0.2 s (docs/scaling.md).  Arguments:
 CONFIG STUDY DIGEST START STOP WHOLE OUTPUT LOG, WHOLE 1 for a whole study.
 """
 

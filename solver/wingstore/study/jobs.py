@@ -105,12 +105,9 @@ def planned_study(config: str, name: str, digest: str) -> Study:
     """Study ``name`` of config file ``config``, which must still be the study the run was
     planned with (its ``digest``): a solve job in a process of its own reads it there
     rather than from its command line, which a study's definition could overflow."""
-    from .config import resolve
+    from .config import load
 
-    raw = resolve(config)
-    studies = raw.get("studies") if isinstance(raw, Mapping) else None
-    study = (Study.from_config(name, studies[name], check_points=False)
-             if isinstance(studies, Mapping) and name in studies else None)
+    study = load([config], check_points=False).studies.get(name)
     if study is None or study.digest != digest:
         raise CaseError(f"{config}: study {name} changed after this run was planned; run "
                         "the pipeline again")

@@ -57,6 +57,8 @@ IN_PROCESS_SECONDS = 1.0
 #: before any case is built.  At about 0.1 ms a point for the check alone, a million
 #: points take two minutes before the first job; split larger maps into several studies.
 MAX_POINTS = 1_000_000
+
+
 def _source_digest() -> str:
     """SHA-256 of the package's source that results depend on: every module but the
     reporting (figures and the report read results, they do not make them)."""
