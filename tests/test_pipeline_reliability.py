@@ -18,7 +18,6 @@ import xarray as xr
 import yaml
 
 from tests.conftest import ROOT, SNAKEMAKE, copy_workflow, run_snakemake
-from wingstore.study.config import load
 
 #: One worker runs this module (make test: pytest-xdist --dist loadgroup): it shares one
 #: run of the CI DAG (tests/conftest.py workdir) with test_pipeline*.py.
@@ -161,29 +160,35 @@ def test_the_wrapper_adds_in_process_to_the_resources_given(args, passed):
     assert module.with_in_process(args) == passed
 
 
-@pytest.mark.parametrize("planned", [False, True])
-def test_a_solve_job_refuses_a_changed_study_or_points_it_does_not_have(tmp_path, planned):
-    """A solve job reads its study from the config file (workflow/scripts/solve_chunk.py):
-    one whose definition no longer has the digest the run was planned with, or a chunk
-    past the study's last (a target asked for by name), is refused in one line, and
-    nothing is written."""
+def test_a_forked_job_logs_its_line_and_fails_in_one_line(tmp_path):
+    """A solve job runs in a process forked for it (jobs.run_forked, as the solve rules'
+    run: blocks call it): its line goes to its own log file; a CaseError there (a chunk
+    past its study's last, a target asked for by name) is one line on stderr, no
+    traceback, a failure, and nothing is written."""
     config = ROOT / "config" / "ci.yaml"
-    study = load([config], check_points=False).studies["fig02_goland"]
-    digest, points = (study.digest, [study.size, study.size + 3]) if planned else ("0" * 64,
-                                                                                   [0, 2])
-    out, log = tmp_path / "out.nc", tmp_path / "solve.log"
-    done = subprocess.run([sys.executable, str(ROOT / "workflow" / "scripts" / "solve_chunk.py"),
-                           str(config), "fig02_goland", digest, *map(str, points), "1",
-                           str(out), str(log)], capture_output=True, text=True, env=RUN_ENV,
-                          timeout=120, check=False)
-    assert done.returncode == 1
-    want = (f"studies.fig02_goland: no points {points[0]} to {points[1]}: the study has "
-            f"{study.size} points" if planned else
-            f"{config}: study fig02_goland changed after this run was planned; run the "
-            "pipeline again")
-    assert len(done.stderr.splitlines()) == 1, done.stderr
-    assert done.stderr.startswith(f"wingstore: error: {want}"), done.stderr
-    assert not out.exists()
+    code = f"""
+import sys
+from wingstore.study.config import load
+from wingstore.study.jobs import run_forked, solve_job
+study = load([{str(config)!r}], check_points=False).studies["fig02_goland"]
+good = run_forked(solve_job, study, [0, 1], False, sys.argv[1] + "/good.nc",
+                  sys.argv[1] + "/good.log")
+bad = run_forked(solve_job, study, [study.size, study.size + 3], True, sys.argv[1] + "/bad.nc",
+                 sys.argv[1] + "/bad.log")
+print(study.size, good, bad)
+"""
+    done = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True,
+                          text=True, env=RUN_ENV, timeout=120, check=True)
+    size, good, bad = done.stdout.split()
+    size = int(size)
+    assert (good, bad) == ("True", "False")
+    assert done.stderr == (f"wingstore: error: studies.fig02_goland: no points {size} to "
+                           f"{size + 3}: the study has {size} points (results/fig02_goland/"
+                           "chunk-NNNN.nc, chunk_size points each)\n")
+    assert xr.load_dataset(tmp_path / "good.nc").sizes["point"] == 1
+    assert (tmp_path / "good.log").read_text() == (
+        "INFO:wingstore:study fig02_goland: points 0 to 1\n")
+    assert not (tmp_path / "bad.nc").exists()
 
 
 def test_study_limits_are_checked_before_anything_is_built(tmp_path):

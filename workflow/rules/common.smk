@@ -2,9 +2,7 @@
 # plain text (a study's canonical definition and its digest), so that Snakemake reruns
 # exactly the jobs whose study definition changed (--rerun-triggers params).
 import json
-import os
 import re
-import sys
 
 from wingstore.study import IN_PROCESS_SECONDS
 
@@ -26,16 +24,18 @@ def study_digest(wildcards):
     return CONFIG.studies[wildcards.study].digest
 
 
-#: A solve job's command, but for its WHOLE flag, output and log (workflow/scripts/
-#: solve_chunk.py): the Python running Snakemake, and the config file read above, in which
-#: the job finds its study (params.definition is for Snakemake's rerun triggers).  The
-#: paths are variables, not text of the command, which Snakemake's rerun trigger "code"
-#: compares: a project moved elsewhere keeps its results.
-PYTHON = sys.executable
-SOLVE_SCRIPT = os.path.join(workflow.basedir, "workflow", "scripts", "solve_chunk.py")
-CONFIG_FILE = CONFIG_FILES[-1]
-SOLVE = ("{PYTHON:q} {SOLVE_SCRIPT:q} {CONFIG_FILE:q} {wildcards.study} {params.digest} "
-         "{params.points}")
+def solve(wildcards, params, output, log, whole):
+    """The run: block of a solve job (a study's chunk, or with ``whole`` all of a study of
+    one chunk, gathered): in a process forked for it (jobs.run_forked), which prints why it
+    failed.  params.definition and params.digest are there for Snakemake's rerun
+    triggers."""
+    from snakemake.exceptions import SpawnedJobError
+
+    from wingstore.study.jobs import run_forked, solve_job
+
+    if not run_forked(solve_job, CONFIG.studies[wildcards.study], params.points, whole,
+                      output[0], log[0]):
+        raise SpawnedJobError()
 
 
 #: The params of a study of one chunk, solved and gathered by one job.

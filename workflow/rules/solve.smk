@@ -1,8 +1,9 @@
-# Stage 1: solve each chunk of a study's points (a process each: they run in parallel and
-# go to the cluster), then gather the chunks into one dataset.  A study of one chunk is
-# solved and written by one job (half the jobs, and Snakemake's cost is per job); a quick
-# one, estimated to cost less than such a job's start-up (Study.work), in Snakemake's own
-# process, as the light jobs are.  The longest jobs are started first (solve_priority).
+# Stage 1: solve each chunk of a study's points (a process each, forked from one that has
+# imported the solvers: they run in parallel and go to the cluster), then gather the chunks
+# into one dataset.  A study of one chunk is solved and written by one job (half the jobs,
+# and Snakemake's cost is per job); a quick one, estimated to cost less than such a job's
+# start-up (Study.work), in Snakemake's own process, as the light jobs are.  The longest
+# jobs are started first (solve_priority).
 rule solve_chunk:
     output:
         "results/{study}/chunk-{chunk}.nc",
@@ -15,8 +16,8 @@ rule solve_chunk:
         definition=study_definition,
         digest=study_digest,
         points=chunk_range,
-    shell:
-        SOLVE + " 0 {output:q} {log:q}"
+    run:
+        solve(wildcards, params, output, log, whole=False)
 
 
 rule solve_study:
@@ -29,8 +30,8 @@ rule solve_study:
     priority: solve_priority
     params:
         **WHOLE_STUDY,
-    shell:
-        SOLVE + " 1 {output:q} {log:q}"
+    run:
+        solve(wildcards, params, output, log, whole=True)
 
 
 rule solve_quick:

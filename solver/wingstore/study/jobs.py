@@ -1,11 +1,11 @@
-"""The pipeline's jobs, one function per rule, called by the rules of workflow/ (the solve
-jobs through a thin script each, the light ones in Snakemake's process).
+"""The pipeline's jobs, one function per rule, called by the run: blocks of workflow/ (the
+solve jobs in processes of their own, the light ones in Snakemake's process).
 
 Each reads only result files that carry the digest of the study definition it expects
-(:func:`wingstore.study.files.read_result`) and writes atomically.  :func:`run` and
-:func:`run_in_process` log to the job's log file and turn a mistake found while running
-(a foreign or corrupt file) into one line ``wingstore: error: ...`` and a failed job, not a
-traceback.
+(:func:`wingstore.study.files.read_result`) and writes atomically.  :func:`run_forked`
+and :func:`run_in_process` log to the job's log file and turn a mistake found while
+running (a foreign or corrupt file) into one line ``wingstore: error: ...`` and a failed
+job, not a traceback.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from ..case import CaseError
 from .files import read_result, write_result, write_text
 from .sweep import Study, gather
 
-__all__ = ["figure_job", "gather_job", "planned_study", "report_job", "run", "run_in_process",
+__all__ = ["figure_job", "gather_job", "report_job", "run_forked", "run_in_process",
            "solve_job", "table1_job"]
 
 _LOG = logging.getLogger("wingstore")
@@ -32,17 +32,32 @@ _LOG = logging.getLogger("wingstore")
 _IN_PROCESS = threading.Lock()
 
 
-def run(job: Callable[..., str], *args: Any) -> None:
-    """Run ``job(*args)`` in a script of its own (the solve jobs), logging to its log file
-    (the last argument); a CaseError is one line on stderr and exit status 1.
+def run_forked(job: Callable[..., str], *args: Any) -> bool:
+    """``job(*args[:-1])`` in a process of its own (the solve jobs), logging to the log file
+    ``args[-1]``: whether it succeeded.  A CaseError is one line on stderr; the caller, a
+    run: block, then raises SpawnedJobError (Snakemake's "the job failed and has said
+    why"), so that Snakemake's account of the failure names the workflow's lines only.
 
-    The scripts of workflow/ restore SIGINT's default action before they import this
-    module: Ctrl-C reaches every job (one process group), and Snakemake relays what a job
-    prints, so a KeyboardInterrupt would show a traceback of whatever the job was doing
-    (imports, mostly) for every running job.  Killed by the signal, a job leaves no part
-    of its output under the output's name (files.write_result writes a temporary name,
-    then renames), at most that hidden temporary file, as kill -9 would; the next run
-    writes over it."""
+    The process is forked from a server process (multiprocessing's forkserver, started by
+    the first such job of a run) that has imported the solvers, xarray and netCDF once
+    (:mod:`wingstore.study.forked`): a job starts in milliseconds instead of the 1 s of
+    imports of a new Python (docs/scaling.md), and runs on a core of its own.  Killed by a
+    signal (Ctrl-C reaches every job: one process group), a job leaves no part of its
+    output under the output's name (files.write_result writes a temporary name, then
+    renames), at most that hidden temporary file, as kill -9 would; the next run writes
+    over it."""
+    import multiprocessing
+
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(["wingstore.study.forked"])  # before the server starts
+    process = context.Process(target=_forked, args=(job, args))
+    process.start()
+    process.join()
+    return process.exitcode == 0
+
+
+def _forked(job: Callable[..., str], args: tuple) -> None:
+    """The process of :func:`run_forked`: exit status 1 after a CaseError."""
     logging.basicConfig(filename=args[-1], level=logging.INFO, force=True)
     if not _attempt(job, args, _LOG):
         sys.exit(1)
@@ -99,19 +114,6 @@ def solve_job(study: Study, points: Sequence[int], whole: bool, output: str) -> 
     ds = study.run(start, stop)
     write_result(gather(study, [ds]) if whole else ds, output)
     return f"study {study.name}: points {start} to {stop}"
-
-
-def planned_study(config: str, name: str, digest: str) -> Study:
-    """Study ``name`` of config file ``config``, which must still be the study the run was
-    planned with (its ``digest``): a solve job in a process of its own reads it there
-    rather than from its command line, which a study's definition could overflow."""
-    from .config import load
-
-    study = load([config], check_points=False).studies.get(name)
-    if study is None or study.digest != digest:
-        raise CaseError(f"{config}: study {name} changed after this run was planned; run "
-                        "the pipeline again")
-    return study
 
 
 def gather_job(name: str, definition: str, digest: str, chunks: Sequence[str],

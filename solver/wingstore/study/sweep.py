@@ -49,8 +49,8 @@ _LOG = logging.getLogger("wingstore.study")
 
 #: A study of one chunk whose estimated work (Study.work) is at most this is solved in
 #: Snakemake's own process (rule solve_quick), not in a job of its own: about what such a
-#: job costs in start-up alone (Python, numpy, scipy, xarray, netCDF and reading its study
-#: from the config, about 1 s on the 2-core machine of docs/scaling.md).
+#: job costs beyond its work, a forked process's first use of the solvers' caches locally
+#: (0.1-0.3 s, docs/scaling.md), a cluster job's start-up (3-4 s) on a cluster.
 IN_PROCESS_SECONDS = 1.0
 
 #: Largest number of points of one study (the product of its axes' lengths), checked
