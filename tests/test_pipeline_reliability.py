@@ -164,9 +164,11 @@ def test_a_forked_job_logs_its_line_and_fails_in_one_line(tmp_path):
     """A solve job runs in a process forked for it (jobs.run_forked, as the solve rules'
     run: blocks call it): its line goes to its own log file; a CaseError there (a chunk
     past its study's last, a target asked for by name) is one line on stderr, no
-    traceback, a failure, and nothing is written."""
+    traceback, a failure, and nothing is written; so is a process killed (by SIGABRT
+    here; the out-of-memory killer's is SIGKILL)."""
     config = ROOT / "config" / "ci.yaml"
     code = f"""
+import os
 import sys
 from wingstore.study.config import load
 from wingstore.study.jobs import run_forked, solve_job
@@ -175,16 +177,19 @@ good = run_forked(solve_job, study, [0, 1], False, sys.argv[1] + "/good.nc",
                   sys.argv[1] + "/good.log")
 bad = run_forked(solve_job, study, [study.size, study.size + 3], True, sys.argv[1] + "/bad.nc",
                  sys.argv[1] + "/bad.log")
-print(study.size, good, bad)
+killed = run_forked(os.abort, sys.argv[1] + "/killed.log")
+print(study.size, good, bad, killed)
 """
     done = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True,
                           text=True, env=RUN_ENV, timeout=120, check=True)
-    size, good, bad = done.stdout.split()
+    size, *succeeded = done.stdout.split()
     size = int(size)
-    assert (good, bad) == ("True", "False")
+    assert succeeded == ["True", "False", "False"]
     assert done.stderr == (f"wingstore: error: studies.fig02_goland: no points {size} to "
                            f"{size + 3}: the study has {size} points (results/fig02_goland/"
-                           "chunk-NNNN.nc, chunk_size points each)\n")
+                           "chunk-NNNN.nc, chunk_size points each)\n"
+                           f"wingstore: error: {tmp_path}/killed.log: the job's process was "
+                           "killed by SIGABRT\n")
     assert xr.load_dataset(tmp_path / "good.nc").sizes["point"] == 1
     assert (tmp_path / "good.log").read_text() == (
         "INFO:wingstore:study fig02_goland: points 0 to 1\n")

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import logging
+import signal
 import sys
 import threading
 from collections.abc import Callable, Mapping, Sequence
@@ -53,6 +54,9 @@ def run_forked(job: Callable[..., str], *args: Any) -> bool:
     process = context.Process(target=_forked, args=(job, args))
     process.start()
     process.join()
+    if process.exitcode < 0 and process.exitcode != -signal.SIGINT:  # (Ctrl-C: said already)
+        print(f"wingstore: error: {args[-1]}: the job's process was killed by "
+              f"{signal.Signals(-process.exitcode).name}", file=sys.stderr)
     return process.exitcode == 0
 
 
