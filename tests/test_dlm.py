@@ -238,6 +238,32 @@ def test_spline_table_against_direct_evaluation_and_its_tail():
     assert np.all(np.linalg.eigvalsh(0.5 * (added.real + added.real.T)) > 0)
 
 
+def test_the_pieces_are_the_spline_through_the_table():
+    """Eq. T7b.5 on its pieces of k is the not-a-knot cubic spline through the table rows
+    (scipy's CubicSpline on the table itself, to roundoff): as DLMAero.matrix evaluates
+    it, and as the solver assembles it, the kernel's psi_j at p = i w times the matrices
+    of each root's piece (DLMAero.pieces), on both sides of knots and at the table's
+    end."""
+    import scipy.interpolate
+
+    case = wingstore.load_case(dlm_dict())  # unswept: k = w b / V
+    aero = dlm.DLMAero(Galerkin(case), modes(case, count=4).vectors)
+    m = len(dlm.K_GRID)
+    spline = scipy.interpolate.CubicSpline(dlm.K_GRID, aero.terms[:m] + 1j * aero.terms[m:],
+                                           axis=0)
+    b, speed = case.wing.chord / 2, 100.0
+    k = np.array([1e-4, 0.01 - 1e-12, 0.01, 0.037, 0.37, 0.8, 1.1, 2.6, 3.0])
+    omega = k * speed / b
+    want = speed**2 * spline(k)
+    tol = 1e-13 * np.abs(want).max()
+    np.testing.assert_allclose(aero.matrix(omega, speed), want, rtol=0, atol=tol)
+    coef, piece = aero.kernel([aero])(np.zeros(k.size, int), 1j * omega, omega,
+                                      np.full(k.size, speed), k)
+    assert list(piece) == [0, 0, 1, 2, 9, 13, 14, 18, 18]
+    np.testing.assert_allclose(np.einsum("nj,njab->nab", coef[:, 0], aero.pieces[piece]),
+                               want, rtol=0, atol=tol)
+
+
 def test_kernel_derivatives_against_finite_differences():
     """The DLM kernel's d psi / dp (at fixed w), d/dw and d/dV (Eq. T8.3 on Eq. T7b.5)
     are the derivatives of its psi, inside the table (k = 0.37) and on its tail (4.2)."""
@@ -246,7 +272,7 @@ def test_kernel_derivatives_against_finite_differences():
 
     def psi(p: complex, w: float, v: float) -> np.ndarray:
         return kernel(np.zeros(1, int), np.array([p]), np.array([w]), np.array([v]),
-                      np.array([w * b_cos / v]))[0]
+                      np.array([w * b_cos / v]))[0][0]
 
     for p, w, v in ((-2.0 + 60.0j, 60.0, 150.0), (-1.0 + 41.0j, 41.0, 9.0)):
         coef = psi(p, w, v)

@@ -254,6 +254,12 @@ class UnsteadyAero:
         r = self._blocks.shape[-1]
         return (coef.real.reshape(5, 12) @ self._blocks.reshape(12, r * r)).reshape(5, r, r)
 
+    @property
+    def pieces(self) -> np.ndarray:
+        """:attr:`terms` as the flutter solver takes an aerodynamic model's matrices,
+        (pieces of k, J, r, r): one piece, every k."""
+        return self.terms[None]
+
     def matrix(self, omega: np.ndarray, speed: float) -> np.ndarray:
         """Generalised aerodynamic force matrices Q (len(omega), r, r): forces = Q x."""
         coef = self.coefficients(omega, speed)
@@ -287,8 +293,9 @@ class _StripKernel:
         return c, dc
 
     def __call__(self, lanes: np.ndarray, p: np.ndarray, w: np.ndarray, v: np.ndarray,
-                 k: np.ndarray) -> np.ndarray:
-        """coef (len(p), 4, 5): psi and its derivatives in p, w and V, at k = w b / V_n."""
+                 k: np.ndarray) -> tuple[np.ndarray, int]:
+        """coef (len(p), 4, 5): psi and its derivatives in p, w and V, at k = w b / V_n;
+        and the piece of :attr:`UnsteadyAero.pieces` (the only one)."""
         c, dc = self._theodorsen(lanes, k)
         cr, ci, kr, ki = c.real, c.imag, k * dc.real, k * dc.imag
         q = p / w
@@ -309,7 +316,7 @@ class _StripKernel:
         coef[:, 3, 2] = 2.0 * v
         coef[:, 3, 3] = p * (cr - kr) - w * (ci - ki)
         coef[:, 3, 4] = v * (2.0 * cr - kr + q * (2.0 * ci - ki))
-        return coef
+        return coef, 0
 
 
 def aerodynamics(gal: Galerkin, basis: np.ndarray) -> UnsteadyAero | DLMAero:

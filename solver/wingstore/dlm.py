@@ -379,33 +379,49 @@ def static_aero(gal: Galerkin) -> tuple[np.ndarray, np.ndarray]:
 
 
 # ------------------------------------------------------------------ the modal table
-#: Cardinal functions of the not-a-knot cubic spline on K_GRID: row m of the table
-#: enters the interpolated Q with weight N_m(k) (the spline is linear in its data).
-_CARDINAL = scipy.interpolate.CubicSpline(np.array(K_GRID), np.eye(len(K_GRID)), axis=0)
+_KNOTS = np.array(K_GRID)
 _KMAX, _KLAST = K_GRID[-1], K_GRID[-2]
 
 
-def _weights(k: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Weights (len(k), M) of the table rows in Re Q / V^2 and Im Q / V^2 and their
-    k-derivatives (theory.md Eq. T7b.5): the spline up to K_GRID[-1]; above it Re Q grows
-    like the apparent mass, (k^2 - k_M^2) times the last two rows' quadratic slope, and
-    Im Q linearly, Im Q(k_M) k / k_M, so that the loads tend to w^2 times the apparent
-    mass as V -> 0."""
+def _piece_weights() -> tuple[np.ndarray, np.ndarray]:
+    """Weights (M, 4, M) of the table rows in the coefficients of t^d (t = k - k_i, d = 0
+    ... 3) of Re Q / V^2 and Im Q / V^2 on each piece i (theory.md Eq. T7b.6): the
+    not-a-knot cubic spline on K_GRID on pieces 0 ... M-2 (its cardinal functions' own
+    coefficients: the spline is linear in its data), and on piece M-1, above K_GRID[-1],
+    the tail: Re Q grows like the apparent mass, (k^2 - k_M^2) = t^2 + 2 k_M t times the
+    last two rows' quadratic slope, and Im Q linearly, Im Q(k_M) k / k_M, so that the
+    loads tend to w^2 times the apparent mass as V -> 0."""
+    m = len(K_GRID)
+    cardinal = scipy.interpolate.CubicSpline(_KNOTS, np.eye(m), axis=0)
+    spline = cardinal.c[::-1].transpose(1, 0, 2)  # (M - 1, 4, M), ascending powers of t
+    gap = _KMAX**2 - _KLAST**2
+    re, im = np.zeros((4, m)), np.zeros((4, m))
+    re[0, -1] = im[0, -1] = 1.0
+    re[1, -1], re[1, -2] = 2.0 * _KMAX / gap, -2.0 * _KMAX / gap
+    re[2, -1], re[2, -2] = 1.0 / gap, -1.0 / gap
+    im[1, -1] = 1.0 / _KMAX
+    return np.concatenate([spline, re[None]]), np.concatenate([spline, im[None]])
+
+
+_RE_WEIGHTS, _IM_WEIGHTS = _piece_weights()
+
+
+def _piece(k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The piece of Eq. T7b.6 that each k lies on (spline interval i, or M - 1 above the
+    table) and t = k - k_i, its distance from the piece's start."""
     k = np.asarray(k, dtype=float)
-    inside = np.minimum(k, _KMAX)
-    re, dre = _CARDINAL(inside), _CARDINAL(inside, 1)
-    im, dim = re.copy(), dre.copy()
-    beyond = k > _KMAX
-    if beyond.any():
-        kb = k[beyond]
-        gap = _KMAX**2 - _KLAST**2
-        for arr in (re, dre, im, dim):
-            arr[beyond] = 0.0
-        re[beyond, -1] = 1.0 + (kb**2 - _KMAX**2) / gap
-        re[beyond, -2] = -(kb**2 - _KMAX**2) / gap
-        dre[beyond, -1], dre[beyond, -2] = 2.0 * kb / gap, -2.0 * kb / gap
-        im[beyond, -1], dim[beyond, -1] = kb / _KMAX, 1.0 / _KMAX
-    return re, dre, im, dim
+    piece = np.clip(np.searchsorted(_KNOTS, k, side="right") - 1, 0, len(K_GRID) - 2)
+    piece = np.where(k > _KMAX, len(K_GRID) - 1, piece)
+    return piece, k - _KNOTS[piece]
+
+
+def _powers(t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """t^d and d t^(d-1) (len(t), 4), d = 0 ... 3: a piece's scalar functions of k and
+    their k-derivatives."""
+    powers = t[:, None] ** np.arange(4)
+    slopes = np.zeros_like(powers)
+    slopes[:, 1:] = np.arange(1, 4) * powers[:, :3]
+    return powers, slopes
 
 
 class DLMAero:
@@ -416,9 +432,10 @@ class DLMAero:
     ``Q(w, V) = V^2 sum_m [R_m(k) A_m + i I_m(k) B_m]`` (theory.md Eq. T7b.5) with
     ``k = w b / (V cos L)``, ``A_m``, ``B_m`` = rho/2 times the real and imaginary parts of
     Q_hh (Eq. T7b.3) at the reduced frequencies of K_GRID, and the spline weights R_m,
-    I_m of :func:`_weights`: 2 M real matrices (:attr:`terms`) times scalar functions
-    of k, so the solver's assembled Newton iteration (docs/theory.md section 8) runs on
-    it unchanged (:meth:`kernel`).
+    I_m: on each piece of k (:func:`_piece`) a cubic in t = k - k_i, so Q / V^2 is 8 real
+    matrices of the piece (Eq. T7b.6; :attr:`pieces`: t^d times the real parts, i t^d
+    times the imaginary ones) times scalar functions of k, and the solver's assembled
+    Newton iteration (docs/theory.md section 8) runs on it unchanged (:meth:`kernel`).
     """
 
     family = "dlm"
@@ -437,17 +454,29 @@ class DLMAero:
         self.terms = 0.5 * case.flow.density * np.concatenate([table.real, table.imag])
         self._scale = (self.semichord / self.cos) ** 2  # k^2 = w^2 scale / V^2
 
+    @property
+    def pieces(self) -> np.ndarray:
+        """(M, 8, r, r): piece i's matrices of t^d in Re Q / V^2, then in Im Q / V^2, d = 0
+        ... 3, from the table (``terms``: A_m, then B_m), computed when asked: a case keeps
+        the table, a quarter of their size."""
+        m = len(K_GRID)
+        return np.concatenate([np.einsum("idm,mab->idab", _RE_WEIGHTS, self.terms[:m]),
+                               np.einsum("idm,mab->idab", _IM_WEIGHTS, self.terms[m:])],
+                              axis=1)
+
     def matrix(self, omega: np.ndarray, speed: float) -> np.ndarray:
         """Generalised aerodynamic force matrices Q (len(omega), r, r): forces = Q x.
         At V = 0 only the apparent mass remains (the limit of Eq. T7b.5)."""
         omega = np.atleast_1d(np.asarray(omega, dtype=float))
         m = len(K_GRID)
-        if speed <= 0.0:
-            mass = (self.terms[m - 1] - self.terms[m - 2]) / (_KMAX**2 - _KLAST**2)
+        if speed <= 0.0:  # the tail's t^2 term of Re Q / V^2, times V^2 t^2 -> w^2 scale
+            mass = np.einsum("m,mab->ab", _RE_WEIGHTS[-1, 2], self.terms[:m])
             return (omega**2 * self._scale)[:, None, None] * mass + 0j
-        k = omega * self.semichord / (speed * self.cos)
-        re, _, im, _ = _weights(k)
-        weights = np.concatenate([re, 1j * im], axis=1)  # (len(omega), 2 M)
+        piece, t = _piece(omega * self.semichord / (speed * self.cos))
+        powers, _ = _powers(t)
+        weights = np.concatenate([np.einsum("nd,ndm->nm", powers, _RE_WEIGHTS[piece]),
+                                  1j * np.einsum("nd,ndm->nm", powers, _IM_WEIGHTS[piece])],
+                                 axis=1)  # (len(omega), 2 M): the table rows' weights
         return speed**2 * np.einsum("nj,jab->nab", weights, self.terms)
 
     @staticmethod
@@ -456,15 +485,18 @@ class DLMAero:
 
 
 class _Kernel:
-    """psi_j of Eq. T8.3 for the 2 M terms of Eq. T7b.5 and their derivatives in p (at
-    fixed w), w and V: the scalars of the solver's Newton step (docs/theory.md section
-    8).  With q = p / w, dk/dw = k / w and dk/dV = -k / V:
+    """psi_j of Eq. T8.3 for the 8 matrices of a piece of Eq. T7b.6 and their derivatives
+    in p (at fixed w), w and V: the scalars of the solver's Newton step (docs/theory.md
+    section 8), and each root's piece.  With q = p / w, dk/dw = k / w and dk/dV = -k / V,
+    for the piece's functions R = I = t^d of k:
     real rows  psi = V^2 R, (0, V^2 R' k / w, V (2 R - k R'));
     imaginary rows  psi = q V^2 I, (V^2 I / w, q V^2 (k I' - I) / w, q V (2 I - k I'))."""
 
     def __call__(self, lanes: np.ndarray, p: np.ndarray, w: np.ndarray, v: np.ndarray,
-                 k: np.ndarray) -> np.ndarray:
-        re, dre, im, dim = _weights(k)
+                 k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        piece, t = _piece(k)
+        re, dre = _powers(t)
+        im, dim = re, dre
         q = (p / w)[:, None]
         vv, kk, ww = (v * v)[:, None], k[:, None], w[:, None]
         m = re.shape[1]
@@ -476,4 +508,4 @@ class _Kernel:
         coef[:, 1, m:] = vv * im / ww
         coef[:, 2, m:] = q * vv * (kk * dim - im) / ww
         coef[:, 3, m:] = q * v[:, None] * (2.0 * im - kk * dim)
-        return coef
+        return coef, piece

@@ -44,7 +44,7 @@ MAX_MARCH_POINTS = 3000
 #: Cases solved together at most (flutter_batch, vg_batch): above about 100 the shared numpy
 #: and LAPACK calls gain little, while the memory of a Newton step grows with the number
 #: times the aerodynamic terms J: MAX_LANES for strip theory's 5 terms, proportionally
-#: fewer for more (the doublet lattice's 40: 16).
+#: fewer for more (the doublet lattice's 8 a piece of k: 80).
 MAX_LANES = 128
 #: Damping |g| to which a crossing is refined.
 CROSSING_TOLERANCE = 1e-8
@@ -147,7 +147,6 @@ class _Model:
         self.omega0 = 2.0 * np.pi * nat.frequencies_hz
         self.w2 = self.omega0**2
         self.aero = aerodynamics(gal, nat.vectors)
-        self.terms = self.aero.terms
         self.r = self.omega0.size
         self.stiff = np.diag(self.w2)  # modal stiffness; modal mass is the identity
         self.g_s = case.aero.structural_damping
@@ -200,8 +199,10 @@ class _Stack:
     march of one case, or the refinement of one crossing) and the roots of each lane; the
     Newton iteration runs on all unconverged roots of all lanes at once, so that its numpy
     and LAPACK calls are shared (docs/theory.md, section 8).  The aerodynamics of a lane
-    is J real matrices A_j (``terms``) times scalar functions; the family's ``kernel``
-    gives those scalars psi_j and their derivatives (Eq. T8.3).
+    is, on each of S pieces of k (``aero.pieces``; strip theory one, the doublet
+    lattice's spline 20), J real matrices A_j times scalar functions; the family's
+    ``kernel`` gives those scalars psi_j, their derivatives (Eq. T8.3) and each root's
+    piece.
     """
 
     def __init__(self, models: list[_Model]):
@@ -209,13 +210,15 @@ class _Stack:
         self.r = models[0].r
         r = self.r
         self.kernel = models[0].aero.kernel([m.aero for m in models])
-        self.j = j = models[0].terms.shape[0]
-        self.terms = np.stack([m.terms.reshape(j, r * r) for m in models])  # (P, J, r^2)
-        self.terms_t = np.ascontiguousarray(self.terms.transpose(0, 2, 1))  # (P, r^2, J)
-        self.terms_c = self.terms.astype(complex)
-        # [A_0^T ... A_J-1^T] (P, r, J r): x^T times it is (A_j x)^T for every j
-        self.terms_xc = self.terms.reshape(-1, j, r, r).transpose(0, 3, 1, 2).reshape(
-            -1, r, j * r).astype(complex)
+        self.s, self.j = s, j = models[0].aero.pieces.shape[:2]
+        # (P S, J, r^2): piece i of lane l at l S + i
+        self.terms = np.stack([m.aero.pieces for m in models]).reshape(-1, j, r * r)
+        self.terms_t = np.ascontiguousarray(self.terms.transpose(0, 2, 1))  # (P S, r^2, J)
+        if s == 1:  # the first Newton iteration per lane (solve)
+            self.terms_c = self.terms.astype(complex)
+            # [A_0^T ... A_J-1^T] (P, r, J r): x^T times it is (A_j x)^T for every j
+            self.terms_xc = self.terms.reshape(-1, j, r, r).transpose(0, 3, 1, 2).reshape(
+                -1, r, j * r).astype(complex)
         self.w2 = np.stack([m.w2 for m in models])
         self.g_s = np.array([m.g_s for m in models])
         self.b = np.array([m.b for m in models])
@@ -269,15 +272,18 @@ class _Stack:
             k = kap * w
             # T = p^2 I + (1 + g_s p/w) W^2 - sum_j psi_j A_j (Eq. T8.3); coef[:, 0] = psi,
             # 1, 2, 3: its derivatives in p (at fixed w), w and V, from the family's kernel.
-            coef = self.kernel(model[act], pa, w, va, k)
+            coef, piece = self.kernel(model[act], pa, w, va, k)
             q = pa / w
             # sum_j coef_j A_j x and the matrix sum_j psi_j A_j: per lane while every root of
-            # every lane is iterated (the first step), then per root.  A real matrix times a
-            # complex one is a real product on the complex one viewed as (real, imag) pairs.
-            groups = L if first else act.size
+            # every lane is iterated (the first step) on a model of one piece, else per root.
+            # A real matrix times a complex one is a real product on the complex one viewed
+            # as (real, imag) pairs.
+            lane_wise = first and self.s == 1
+            groups = L if lane_wise else act.size
             per = act.size // groups
-            pick = (slice(None) if whole else lanes) if first else model[act]
-            if first:  # per lane: complex products with the complex copies of A_j
+            pick = ((slice(None) if whole else lanes) if lane_wise
+                    else model[act] * self.s + piece)
+            if lane_wise:  # per lane: complex products with the complex copies of A_j
                 ax = (xa.reshape(groups, per, r) @ self.terms_xc[pick]).reshape(
                     groups, per, j, r)  # x^T A_j^T
                 mat = (-coef[:, 0].reshape(groups, per, j)) @ self.terms_c[pick]
@@ -669,7 +675,8 @@ def _groups(models: list[_Model]) -> list[list[int]]:
         by_kind.setdefault((m.r, m.aero.family), []).append(i)
     out = []
     for members in by_kind.values():
-        size = max(1, MAX_LANES * len(UnsteadyAero.TERMS) // models[members[0]].terms.shape[0])
+        size = max(1, MAX_LANES * len(UnsteadyAero.TERMS)
+                   // models[members[0]].aero.pieces.shape[1])
         out += [members[k : k + size] for k in range(0, len(members), size)]
     return out
 
