@@ -17,6 +17,7 @@ import pytest
 import xarray as xr
 import yaml
 
+import wingstore
 from tests.conftest import ROOT, SNAKEMAKE, copy_workflow, run_snakemake
 
 #: One worker runs this module (make test: pytest-xdist --dist loadgroup): it shares one
@@ -66,7 +67,8 @@ def test_an_edited_study_is_recomputed_and_nothing_else(finished):
 
 def test_a_chunk_of_another_study_is_refused_deleted_and_recomputed(finished):
     """A foreign chunk copied into a study's chunk folder is never gathered: the gather
-    names it in one line and deletes it; the next run recomputes it."""
+    names it in one line, no traceback through the package, and deletes it; the next run
+    recomputes it."""
     multi = next(p for p in (finished / "results").iterdir()
                  if p.is_dir() and len(list(p.glob("chunk-*.nc"))) > 1)
     other = next(p for p in (finished / "results").iterdir()
@@ -78,6 +80,8 @@ def test_a_chunk_of_another_study_is_refused_deleted_and_recomputed(finished):
     assert first.returncode != 0
     line = [s for s in first.stderr.splitlines() if s.startswith("wingstore: error:")]
     assert len(line) == 1 and "deleted it, run again" in line[0], first.stderr
+    # Snakemake's account of the failed job names the workflow's lines, not the package's
+    assert f'File "{Path(wingstore.__file__).resolve().parent}' not in first.stderr, first.stderr
     assert not target.exists()
     second = run_snakemake(finished)
     assert second.returncode == 0, second.stderr

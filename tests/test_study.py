@@ -468,12 +468,10 @@ def test_light_jobs_in_snakemakes_process_run_one_at_a_time(tmp_path, capsys):
     together as Snakemake starts them): they never overlap (netCDF4 and matplotlib are not
     thread-safe; two figure jobs at once crashed that process), each logs its line and what
     the package logs meanwhile (a quick study's not-converged points) to its own file and
-    nowhere else, and a CaseError is one line on stderr and SpawnedJobError (Snakemake's
-    "the job failed and said why"), no traceback."""
+    nowhere else, and a CaseError is one line on stderr and a failure (which the run:
+    block raises as Snakemake's SpawnedJobError), no traceback."""
     import logging
     import time
-
-    from snakemake.exceptions import SpawnedJobError
 
     from wingstore.case import CaseError
     from wingstore.study.jobs import run_in_process
@@ -514,8 +512,7 @@ def test_light_jobs_in_snakemakes_process_run_one_at_a_time(tmp_path, capsys):
     def foreign() -> str:
         raise CaseError("results/x.nc: not a readable result file")
 
-    with pytest.raises(SpawnedJobError):
-        run_in_process(foreign, str(tmp_path / "x.log"))
+    assert run_in_process(foreign, str(tmp_path / "x.log")) is False
     assert capsys.readouterr().err == "wingstore: error: results/x.nc: not a readable result file\n"
     assert (tmp_path / "x.log").read_text() == (
         "ERROR:wingstore:results/x.nc: not a readable result file\n")

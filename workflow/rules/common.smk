@@ -26,15 +26,21 @@ def study_digest(wildcards):
 
 def solve(wildcards, params, output, log, whole):
     """The run: block of a solve job (a study's chunk, or with ``whole`` all of a study of
-    one chunk, gathered): in a process forked for it (jobs.run_forked), which prints why it
-    failed.  params.definition and params.digest are there for Snakemake's rerun
-    triggers."""
-    from snakemake.exceptions import SpawnedJobError
-
+    one chunk, gathered): in a process forked for it (jobs.run_forked).  params.definition
+    and params.digest are there for Snakemake's rerun triggers."""
     from wingstore.study.jobs import run_forked, solve_job
 
-    if not run_forked(solve_job, CONFIG.studies[wildcards.study], params.points, whole,
-                      output[0], log[0]):
+    failed_unless(run_forked(solve_job, CONFIG.studies[wildcards.study], params.points,
+                             whole, output[0], log[0]))
+
+
+def failed_unless(succeeded):
+    """A run: block's end: a job that did not succeed has printed why, and fails here, in
+    the workflow's code, so that Snakemake's account of the failure (SpawnedJobError: the
+    job has said why) names the workflow's lines, not the package's."""
+    from snakemake.exceptions import SpawnedJobError
+
+    if not succeeded:
         raise SpawnedJobError()
 
 

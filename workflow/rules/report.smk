@@ -17,8 +17,9 @@ rule figure:
     run:
         from wingstore.study.jobs import figure_job, run_in_process
 
-        run_in_process(figure_job, wildcards.plot, params.spec, dict(input.items()),
-                       params.digests, output.png, log[0])
+        failed_unless(run_in_process(figure_job, wildcards.plot, params.spec,
+                                     dict(input.items()), params.digests, output.png,
+                                     log[0]))
 
 
 rule table1:
@@ -37,8 +38,8 @@ rule table1:
     run:
         from wingstore.study.jobs import run_in_process, table1_job
 
-        run_in_process(table1_job, params.roles, dict(input.items()), params.digests, output[0],
-                       log[0])
+        failed_unless(run_in_process(table1_job, params.roles, dict(input.items()),
+                                     params.digests, output[0], log[0]))
 
 
 rule report:
@@ -60,6 +61,6 @@ rule report:
     run:
         from wingstore.study.jobs import report_job, run_in_process
 
-        run_in_process(report_job, params.plots, list(input.figures), list(input.table1),
-                       list(input.studies), params.digests, output.page, output.summary,
-                       log[0])
+        failed_unless(run_in_process(report_job, params.plots, list(input.figures),
+                                     list(input.table1), list(input.studies), params.digests,
+                                     output.page, output.summary, log[0]))

@@ -49,8 +49,8 @@ rule solve_quick:
     run:
         from wingstore.study.jobs import run_in_process, solve_job
 
-        run_in_process(solve_job, CONFIG.studies[wildcards.study], params.points, True,
-                       output[0], log[0])
+        failed_unless(run_in_process(solve_job, CONFIG.studies[wildcards.study],
+                                     params.points, True, output[0], log[0]))
 
 
 rule gather:
@@ -71,5 +71,5 @@ rule gather:
     run:
         from wingstore.study.jobs import gather_job, run_in_process
 
-        run_in_process(gather_job, wildcards.study, params.definition, params.digest,
-                       list(input), output[0], log[0])
+        failed_unless(run_in_process(gather_job, wildcards.study, params.definition,
+                                     params.digest, list(input), output[0], log[0]))

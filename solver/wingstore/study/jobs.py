@@ -37,7 +37,8 @@ def run_forked(job: Callable[..., str], *args: Any) -> bool:
     """``job(*args[:-1])`` in a process of its own (the solve jobs), logging to the log file
     ``args[-1]``: whether it succeeded.  A CaseError is one line on stderr; the caller, a
     run: block, then raises SpawnedJobError (Snakemake's "the job failed and has said
-    why"), so that Snakemake's account of the failure names the workflow's lines only.
+    why"; workflow/rules/common.smk, failed_unless), so that Snakemake's account of the
+    failure names the workflow's lines only, not the package's.
 
     The process is forked from a server process (multiprocessing's forkserver, started by
     the first such job of a run) that has imported the solvers, xarray and netCDF once
@@ -67,17 +68,15 @@ def _forked(job: Callable[..., str], args: tuple) -> None:
         sys.exit(1)
 
 
-def run_in_process(job: Callable[..., str], *args: Any) -> None:
-    """:func:`run` for the light jobs (gather, figures, Table 1, the report, and the
+def run_in_process(job: Callable[..., str], *args: Any) -> bool:
+    """:func:`run_forked` for the light jobs (gather, figures, Table 1, the report, and the
     solves of quick studies of one chunk): run: blocks, which Snakemake runs in a thread of
     its own process, where xarray, matplotlib and the solvers are imported once for all of
     them.  One job at a time (_IN_PROCESS).  Its log file gets the job's line and what the
     package logs meanwhile (a point that failed or did not converge), through a handler on
     the package's logger, which meanwhile passes nothing on to the root logger
-    (Snakemake's).  A mistake raises SpawnedJobError, Snakemake's "the job failed and has
-    said why": no traceback is added to the line."""
-    from snakemake.exceptions import SpawnedJobError
-
+    (Snakemake's).  Whether it succeeded: after a CaseError, one line on stderr, the
+    caller raises SpawnedJobError (as for :func:`run_forked`)."""
     with _IN_PROCESS:
         handler = logging.FileHandler(args[-1])
         handler.setFormatter(logging.Formatter(logging.BASIC_FORMAT))
@@ -92,8 +91,7 @@ def run_in_process(job: Callable[..., str], *args: Any) -> None:
             _LOG.setLevel(level)
             _LOG.propagate = propagate
             handler.close()
-    if not done:
-        raise SpawnedJobError()
+    return done
 
 
 def _attempt(job: Callable[..., str], args: tuple, log: logging.Logger) -> bool:
