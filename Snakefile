@@ -36,8 +36,7 @@ wildcard_constraints:
 # process (run: blocks, wingstore.study.jobs.run_in_process), which imports xarray,
 # matplotlib and the solvers once for all those jobs instead of once a job (about 1 s each).
 # Snakemake runs run: blocks so beside a cluster executor and with --force-use-threads
-# (the workflow's profile, profiles/default, sets it); without, it starts one more
-# Snakemake for each such job.  Each
+# (workflow/run passes it); without, it starts one more Snakemake for each such job.  Each
 # block imports its job: a run that checks the config, or has nothing to do, needs no xarray.
 localrules: solve_quick, gather, figure, table1, report, all
 

@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     with tempfile.TemporaryDirectory() as scratch:
         where = Path(scratch)
-        for item in ("Snakefile", "config", "workflow", "profiles"):
+        for item in ("Snakefile", "config", "workflow"):
             (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item,
                                                                         where / item)
         rows.append(("make figures DAG from clean", timed(["--cores", "all"], where), 25.0))

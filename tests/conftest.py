@@ -36,16 +36,16 @@ def goland() -> dict[str, Any]:
 
 def run_snakemake(where: Path, *args: str) -> subprocess.CompletedProcess:
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-    # plain snakemake: the workflow profile (profiles/default) adds what workflow/run relies
-    # on (its locking and messages are tested on their own)
-    return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "--configfile=config/ci.yaml",
+    # the flags workflow/run passes (its locking and messages are tested on their own)
+    return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "--force-use-threads",
+                           "--resources", "in_process=1", "--configfile=config/ci.yaml",
                            "all", *args], cwd=where,
                           env=env, capture_output=True, text=True, timeout=600)
 
 
 def copy_workflow(where: Path) -> None:
     """The pipeline's files, without any results of the working tree."""
-    for item in ("Snakefile", "config", "workflow", "profiles"):
+    for item in ("Snakefile", "config", "workflow"):
         (shutil.copytree if (ROOT / item).is_dir() else shutil.copy)(ROOT / item, where / item)
 
 

@@ -119,17 +119,14 @@ def test_bad_study_stops_before_any_job(tmp_path):
 
 def test_every_study_of_the_paper_config_is_valid(tmp_path):
     """config/config.yaml (the full pipeline) passes the same checks before any job, and is
-    what the Snakefile reads by default, with the workflow's profile.  Its solve jobs start
-    longest first (priority: their Study.work), after the jobs of Snakemake's process,
-    which ask for in_process."""
+    what the Snakefile reads by default.  Its solve jobs start longest first (priority:
+    their Study.work), after the jobs of Snakemake's process, which ask for in_process."""
     full = load([ROOT / "config" / "config.yaml"])
     assert all(s.size > 0 for s in full.studies.values())
     copy_workflow(tmp_path)
     dry = subprocess.run([str(SNAKEMAKE), "-n", "all"], cwd=tmp_path, capture_output=True,
                          text=True, timeout=120)
     assert dry.returncode == 0, dry.stderr
-    # plain snakemake applies the workflow's own profile (run: blocks in threads, in_process)
-    assert "workflow specific profile profiles/default" in dry.stdout + dry.stderr
     for name in full.studies:  # a study of several chunks is solved chunk by chunk
         assert f"results/{name}.nc" in dry.stdout
         assert (f"results/{name}/chunk-0000.nc" in dry.stdout) == (full.chunks(name) > 1)

@@ -67,10 +67,12 @@ set-resources:
     runtime: 5
   # all: a target rule without a command; Snakemake never submits it.
 
-# Cores of the submitting host for the local rules (gather, figure, table1, report).  They
-# run in the submitting Snakemake's process, one at a time (the workflow's own profile,
-# profiles/default, which Snakemake applies beside this one, limits in_process to 1).
+# Cores of the submitting host for the local rules (gather, figure, table1, report).
 local-cores: 2
+# They run in the submitting Snakemake's process, one at a time: a second would hold one of
+# those cores only to wait for the first (workflow/rules/common.smk, IN_PROCESS_PRIORITY).
+resources:
+  - in_process=1
 
 # --- batching: job groups ----------------------------------------------------------
 # A solve chunk takes seconds to a minute (docs/scaling.md), while every Slurm job costs a
