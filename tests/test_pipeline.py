@@ -258,8 +258,9 @@ def interrupt_after_some_chunks(where: Path, sig: signal.Signals) -> dict[Path, 
     assert not (where / "reports" / "index.html").exists()
     if sig == signal.SIGINT:  # Ctrl-C: workflow/run ends in one line of its own, above it
         # Snakemake's account of the jobs it cancelled, and no traceback through the
-        # package: the jobs die of the signal (workflow/scripts/solve_chunk.py restores
-        # its default action before any import; the other jobs run in Snakemake's process)
+        # package: the solve jobs die of the signal (the server that forks them hands on
+        # its default action: wingstore.study.forked); the other jobs run in Snakemake's
+        # process
         assert proc.returncode == 130, err[-3000:]
         assert err.rstrip("\n").splitlines()[-1].startswith("wingstore: interrupted"), err
         assert not re.search(f'File "{re.escape(PACKAGE)}', err), err[-3000:]
