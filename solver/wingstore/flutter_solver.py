@@ -210,9 +210,9 @@ class _Stack:
         self.r = models[0].r
         r = self.r
         self.kernel = models[0].aero.kernel([m.aero for m in models])
-        self.s, self.j = s, j = models[0].aero.pieces.shape[:2]
-        # (P S, J, r^2): piece i of lane l at l S + i
-        self.terms = np.stack([m.aero.pieces for m in models]).reshape(-1, j, r * r)
+        pieces = np.stack([m.aero.pieces for m in models])  # (P, S, J, r, r)
+        self.s, self.j = s, j = pieces.shape[1:3]
+        self.terms = pieces.reshape(-1, j, r * r)  # (P S, J, r^2): piece i of lane l at l S + i
         self.terms_t = np.ascontiguousarray(self.terms.transpose(0, 2, 1))  # (P S, r^2, J)
         if s == 1:  # the first Newton iteration per lane (solve)
             self.terms_c = self.terms.astype(complex)

@@ -1,4 +1,4 @@
-# Chunk bookkeeping and the parameters the rules pass to their scripts.  The params are
+# Chunk bookkeeping and the parameters the rules pass to their jobs.  The params are
 # plain text (a study's canonical definition and its digest), so that Snakemake reruns
 # exactly the jobs whose study definition changed (--rerun-triggers params).
 import json
@@ -16,7 +16,7 @@ def study_names(several_chunks, quick=False):
 
 
 def study_definition(wildcards):
-    """The study's config as JSON (what its results depend on), for the solve script."""
+    """The study's config as JSON (what its results depend on), for the rerun triggers."""
     return json.dumps(CONFIG.studies[wildcards.study].definition(), sort_keys=True)
 
 
