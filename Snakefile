@@ -41,6 +41,13 @@ wildcard_constraints:
 localrules: solve_quick, gather, figure, table1, report, all
 
 
+onstart:
+    if not workflow.use_threads:
+        print("wingstore: note: without --force-use-threads every job starts a Snakemake "
+              "of its own, which is much slower; workflow/run passes it (config/README.md)",
+              file=sys.stderr)
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/solve.smk"
 include: "workflow/rules/report.smk"

@@ -57,12 +57,29 @@ def test_an_edited_study_is_recomputed_and_nothing_else(finished):
         {"wing.shear_ratio": [0, 99]}))
     done = run_snakemake(finished)
     assert done.returncode == 0, done.stderr
+    assert "wingstore: note" not in done.stderr  # run_snakemake passes --force-use-threads
     ds = xr.load_dataset(finished / "results" / "fig02_goland.nc")
     assert ds["shear_ratio"].values.tolist() == [0.0, 99.0]
     after = mtimes(finished)
     changed = {p for p in after if after[p] != before.get(p)}
     assert changed == {"results/fig02_goland.nc"}
     assert (finished / "reports" / "figures" / "fig02.png").read_bytes() != png
+
+
+def test_plain_snakemake_notes_that_it_runs_each_job_in_a_snakemake_of_its_own(finished):
+    """Without --force-use-threads (which workflow/run passes) Snakemake starts one more
+    Snakemake for each run: block, every job of this workflow: the run still works, and
+    the Snakefile says once why it is slow."""
+    target = "results/fig02_goland.nc"
+    done = subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "--configfile=config/ci.yaml",
+                           "--forcerun", target, "--", target], cwd=finished, env=RUN_ENV,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    notes = [s for s in done.stderr.splitlines() if s.startswith("wingstore: note:")]
+    assert notes == ["wingstore: note: without --force-use-threads every job starts a "
+                     "Snakemake of its own, which is much slower; workflow/run passes it "
+                     "(config/README.md)"], done.stderr
+    assert xr.load_dataset(finished / target).sizes
 
 
 def test_a_chunk_of_another_study_is_refused_deleted_and_recomputed(finished):
