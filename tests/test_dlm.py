@@ -260,6 +260,7 @@ def test_the_pieces_are_the_spline_through_the_table():
     coef, piece = aero.kernel([aero])(np.zeros(k.size, int), 1j * omega, omega,
                                       np.full(k.size, speed), k)
     assert list(piece) == [0, 0, 1, 2, 9, 13, 14, 18, 18]
+    assert aero.pieces.shape[1] == coef.shape[2] == len(aero.TERMS)  # the solver's lanes
     np.testing.assert_allclose(np.einsum("nj,njab->nab", coef[:, 0], aero.pieces[piece]),
                                want, rtol=0, atol=tol)
 

@@ -439,6 +439,8 @@ class DLMAero:
     """
 
     family = "dlm"
+    #: The scalar functions of a piece's matrices (:attr:`pieces`, Eq. T7b.6), t = k - k_i.
+    TERMS = tuple(f"V^2 t^{d}" for d in range(4)) + tuple(f"i V^2 t^{d}" for d in range(4))
     #: Reduced frequencies up to which the loads are the lattice's (the table); above, the
     #: tail of Eq. T7b.5, whose crossings the solver reports as "extrapolated".
     k_max = K_GRID[-1]

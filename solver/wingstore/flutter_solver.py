@@ -675,8 +675,7 @@ def _groups(models: list[_Model]) -> list[list[int]]:
         by_kind.setdefault((m.r, m.aero.family), []).append(i)
     out = []
     for members in by_kind.values():
-        size = max(1, MAX_LANES * len(UnsteadyAero.TERMS)
-                   // models[members[0]].aero.pieces.shape[1])
+        size = max(1, MAX_LANES * len(UnsteadyAero.TERMS) // len(models[members[0]].aero.TERMS))
         out += [members[k : k + size] for k in range(0, len(members), size)]
     return out
 
