@@ -9,7 +9,6 @@ The keys and their meaning are listed in ``docs/case.md``.
 
 from __future__ import annotations
 
-import copy
 import difflib
 import math
 import numbers
@@ -17,7 +16,7 @@ import os
 import re
 import reprlib
 import stat
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Literal, get_args
@@ -61,9 +60,10 @@ class _Num:
         return f"{kind} in {left}{_fmt(self.lo)}, {_fmt(self.hi)}{right}"
 
     def check(self, path: str, value: Any) -> float | int:
-        # numbers.Real admits numpy scalars; bool (and numpy's bool) are not numbers here
-        if isinstance(value, bool) or type(value).__name__ == "bool" or not isinstance(
-                value, numbers.Real):
+        # numbers.Real admits numpy scalars; bool (and numpy's bool) are not numbers here.
+        # A float needs neither test (a study checks some 20 values a point).
+        if type(value) is not float and (isinstance(value, bool) or type(
+                value).__name__ == "bool" or not isinstance(value, numbers.Real)):
             raise CaseError(f"{path} = {_show(value)}: must be {self.describe()}")
         try:
             number = float(value)
@@ -477,15 +477,32 @@ def resolve_path(raw: Mapping[str, Any], path: str) -> tuple[list[str | int], An
 def set_path(raw: Mapping[str, Any], path: str, value: Any) -> dict[str, Any]:
     """Copy of a case dict with ``path`` (``wing.sweep``, ``stores[1].offset``) set to ``value``.
 
-    Raises :class:`CaseError` when the path does not name a key of the case.
+    Only the sections and lists on the path are copied (``raw`` is left as it was, and
+    shares the others with the copy): a study builds every point's case this way, and a
+    deep copy was most of the time of checking its points.  Raises :class:`CaseError`
+    when the path does not name a key of the case.
+
+    Examples
+    --------
+    >>> raw = {"wing": {"sweep": 0.0}, "stores": [{"position": 0.5}]}
+    >>> out = set_path(raw, "stores[0].position", 0.8)
+    >>> out["stores"], raw["stores"], out["wing"] is raw["wing"]
+    ([{'position': 0.8}], [{'position': 0.5}], True)
     """
     parts, _ = resolve_path(raw, path)
-    out = copy.deepcopy(dict(raw))
+    return put_path(raw, parts, value)
+
+
+def put_path(raw: Mapping[str, Any], parts: Sequence[str | int], value: Any) -> dict[str, Any]:
+    """:func:`set_path` with the canonical parts of a path (:func:`resolve_path`'s),
+    unchecked: a study resolves each axis' key once for all its points."""
+    out = dict(raw)
     node: Any = out
     for part in parts[:-1]:
-        if isinstance(part, str) and node.get(part) is None:
-            node[part] = {}
-        node = node[part]
+        child = node.get(part) if isinstance(part, str) else node[part]
+        node[part] = child = {} if child is None else (
+            list(child) if isinstance(child, list) else dict(child))
+        node = child
     node[parts[-1]] = value
     return out
 

@@ -38,7 +38,7 @@ if TYPE_CHECKING:  # imported where datasets are made: checking a config needs n
     import xarray as xr
 
 from .. import __version__
-from ..case import Case, CaseError, did_you_mean, join_path, load_case, resolve_path, set_path
+from ..case import Case, CaseError, did_you_mean, join_path, load_case, put_path, resolve_path
 from .analyses import ANALYSES, DIMS, STATUS, axis_values
 from .files import cf_attrs
 
@@ -100,12 +100,20 @@ def dim_name(parts: Sequence[str | int]) -> str:
 
 @dataclass(frozen=True)
 class Axis:
-    """A sweep axis: the canonical key path, its dimension name, values and spec rule."""
+    """A sweep axis: the canonical parts of its key path (``resolve_path``), its values
+    and spec rule; the key and the dimension's name follow from the parts."""
 
-    key: str
-    dim: str
+    parts: tuple[str | int, ...]
     values: np.ndarray
     rule: Any
+
+    @property
+    def key(self) -> str:
+        return join_path(list(self.parts))
+
+    @property
+    def dim(self) -> str:
+        return dim_name(self.parts)
 
     @property
     def coordinate(self) -> np.ndarray:
@@ -233,7 +241,7 @@ class Study:
         raw = self.base
         for axis, i in zip(self.axes, np.unravel_index(index, self.shape), strict=True):
             value = axis.values[i]
-            raw = set_path(raw, axis.key, value.item() if isinstance(value, np.generic)
+            raw = put_path(raw, axis.parts, value.item() if isinstance(value, np.generic)
                            else value)
         return load_case(raw)
 
@@ -346,7 +354,7 @@ def _axes(where: str, base: dict[str, Any], raw: Any) -> tuple[Axis, ...]:
             if other.key == canonical:
                 raise CaseError(f"{where}.axes.{key}: sets {canonical}, as the axis "
                                 f"{other.key} does; give each key one axis")
-        axes.append(Axis(canonical, dim_name(parts), values, rule))
+        axes.append(Axis(tuple(parts), values, rule))
     return tuple(axes)
 
 
