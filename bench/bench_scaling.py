@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 import yaml
+from bench_pipeline import big_study
 from timing import positive_int
 
 from wingstore.study import Study, gather
@@ -39,25 +40,18 @@ from wingstore.study import Study, gather
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-PER_SWEEP = 1000  # R values per sweep angle
 
 
-def big_study(points: int) -> dict:
-    """A divergence study of ``points`` points over sweep x R (as bench_pipeline.py)."""
-    with open(ROOT / "config" / "config.yaml") as f:
-        base = yaml.safe_load(f)["studies"]["fig02_goland"]["base"]
-    return {"analysis": "divergence", "base": base,
-            "axes": {"wing.sweep": {"start": -50, "stop": 10,
-                                    "num": max(points // PER_SWEEP, 1)},
-                     "wing.shear_ratio": {"start": 0, "stop": 1000,
-                                          "num": min(points, PER_SWEEP)}}}
+def config(points: int, chunk_size: int) -> dict:
+    """The dry run's config: bench_pipeline's divergence study of ``points`` points over
+    sweep x R (and the two small studies of Table 1), in chunks of ``chunk_size``."""
+    return {**big_study(points), "chunk_size": chunk_size}
 
 
 def dry_run(where: Path, points: int, chunk_size: int) -> tuple[float, int, int]:
     """Wall time (s) of ``snakemake -n`` with the Slurm profile, its job count and its
     group (Slurm) job count."""
-    config = {"chunk_size": chunk_size, "figures": {}, "studies": {"big": big_study(points)}}
-    (where / "big.yaml").write_text(yaml.safe_dump(config))
+    (where / "big.yaml").write_text(yaml.safe_dump(config(points, chunk_size)))
     start = time.perf_counter()
     # Target the gathered study (the default target `all` also wants Table 1's studies).
     done = subprocess.run([SNAKEMAKE, "-n", "--profile", "profiles/slurm",
@@ -107,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
                                                                         where / item)
         for points in args.points:
             start = time.perf_counter()
-            study = Study.from_config("big", big_study(points))
+            study = Study.from_config("big", config(points, 1)["studies"]["big"])
             validate = time.perf_counter() - start
             for chunk_size in args.chunk_sizes:
                 dry, jobs, groups = dry_run(where, points, chunk_size)
