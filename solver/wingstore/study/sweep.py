@@ -54,8 +54,9 @@ _LOG = logging.getLogger("wingstore.study")
 IN_PROCESS_SECONDS = 1.0
 
 #: Largest number of points of one study (the product of its axes' lengths), checked
-#: before any case is built.  At about 0.1 ms a point for the check alone, a million
-#: points take two minutes before the first job; split larger maps into several studies.
+#: before any case is built.  Checking the points is linear in them (docs/scaling.md, "How
+#: each part grows": most of a minute for a million before the first job); split larger
+#: maps into several studies.
 MAX_POINTS = 1_000_000
 
 
@@ -166,8 +167,8 @@ class Study:
     def from_config(cls, name: Any, config: Any, check_points: bool = True) -> Study:
         """Check a study's configuration; errors name ``studies.<name>.<key>``.
 
-        ``check_points=False`` skips the point-by-point check (about 0.1 ms a point), for
-        a cluster job step whose main process has already made it.
+        ``check_points=False`` skips the point-by-point check (docs/scaling.md), for a
+        cluster job step whose main process has already made it.
         """
         if not (isinstance(name, str) and re.fullmatch(NAME_PATTERN, name)):
             raise CaseError(f"studies.{_show_name(name)}: not a valid study name; a name "
