@@ -7,7 +7,11 @@ LAPACK work of the row: during one untimed run every LAPACK call the solver
 makes (the batched bordered solves of the p-k Newton iteration, the
 eigen-solves, SVDs and Cholesky factors of the set-up) is recorded with the
 shapes of its arrays, and the same calls on random arrays of those shapes
-are timed (median of ``--repeat`` replays); ``ratio`` is solver / LAPACK.
+are timed (median of ``--repeat`` replays); ``ratio`` is solver / LAPACK.  ``floor``
+replays only the first bordered solve of each of the solver's Newton solves (one per
+root at each march speed and crossing step, the least any Newton iteration needs, as a
+root converges in one iteration at best): the LAPACK time below which the row cannot go
+with this march.
 This is a measurement, not a test: nothing is asserted and the exit status
 is 0.  Run it on an idle machine: the timings are wall-clock.
 
@@ -55,6 +59,7 @@ import scipy.linalg
 from timing import positive_int, time_analysis
 
 import wingstore
+from wingstore import flutter_solver
 from wingstore.cases import GOLAND_WING
 from wingstore.flutter_solver import flutter_batch
 
@@ -112,26 +117,40 @@ LAPACK = [(np.linalg, "solve"), (np.linalg, "svd"), (scipy.linalg, "eigh"),
           (scipy.linalg, "solve_triangular")]
 
 
+#: The solver's Newton solves (each one root search at given speeds), recorded as markers.
+NEWTON = (flutter_solver._Stack, "solve")
+
+
 def record_lapack(work: Callable[[], object]) -> list[tuple[str, list[tuple], dict]]:
     """Run ``work`` once and return every LAPACK call it made: (name, [(shape, dtype) of
-    each array argument], keyword arguments)."""
+    each array argument], keyword arguments), with ("newton", [], {}) where one of the
+    solver's Newton solves starts."""
     calls: list[tuple[str, list[tuple], dict]] = []
-    saved = [(mod, name, getattr(mod, name)) for mod, name in LAPACK]
+    saved = [(mod, name, getattr(mod, name)) for mod, name in [*LAPACK, NEWTON]]
 
-    def wrap(name: str, func: Callable) -> Callable:
+    def wrap(owner: Any, name: str, func: Callable) -> Callable:
         def recorded(*args: Any, **kwargs: Any) -> Any:
-            calls.append((name, [(np.shape(a), np.asarray(a).dtype) for a in args], kwargs))
+            calls.append(("newton", [], {}) if owner is NEWTON[0] else
+                         (name, [(np.shape(a), np.asarray(a).dtype) for a in args], kwargs))
             return func(*args, **kwargs)
         return recorded
 
     try:
         for mod, name, func in saved:
-            setattr(mod, name, wrap(name, func))
+            setattr(mod, name, wrap(mod, name, func))
         work()
     finally:
         for mod, name, func in saved:
             setattr(mod, name, func)
     return calls
+
+
+def floor_calls(calls: list[tuple[str, list[tuple], dict]]
+                ) -> list[tuple[str, list[tuple], dict]]:
+    """The first bordered solve of each Newton solve: one LAPACK solve per root at each
+    speed, which no Newton iteration can do with less (it converges in one at best)."""
+    return [calls[i + 1] for i, (name, _, _) in enumerate(calls[:-1])
+            if name == "newton" and calls[i + 1][0] == "solve"]
 
 
 def replay_inputs(calls: list[tuple[str, list[tuple], dict]]
@@ -159,7 +178,7 @@ def replay_inputs(calls: list[tuple[str, list[tuple], dict]]
         return pools[key][:need].reshape(shape) if len(shape) >= 2 else pools[key][0, 0]
 
     out = []
-    for name, args, kwargs in calls:
+    for name, args, kwargs in (c for c in calls if c[0] != "newton"):
         spd = name in ("eigh", "cholesky")
         inputs = tuple(array(shape, dtype, spd and i < 2) if len(shape) >= 2
                        else rng.standard_normal(shape)
@@ -183,10 +202,15 @@ def time_replay(calls: list[tuple[str, list[tuple], dict]], repeat: int) -> floa
     return statistics.median(times[1:])
 
 
-def count(calls: list[tuple[str, list[tuple], dict]]) -> str:
-    """The batched solves of the p-k iteration: calls and matrices in all."""
+def matrices(calls: list[tuple[str, list[tuple], dict]]) -> tuple[int, int]:
+    """The batched solves of the p-k iteration: calls, and matrices in all."""
     solves = [args[0][0] for name, args, _ in calls if name == "solve"]
-    return f"{len(solves)} solves, {sum(int(np.prod(s[:-2])) for s in solves)} matrices"
+    return len(solves), sum(int(np.prod(s[:-2])) for s in solves)
+
+
+def count(calls: list[tuple[str, list[tuple], dict]]) -> str:
+    (solves, total), (_, least) = matrices(calls), matrices(floor_calls(calls))
+    return f"{solves} solves, {total} matrices (floor {least})"
 
 
 # ------------------------------------------------------------------ the table
@@ -196,15 +220,16 @@ def print_table(v_flutter: float, repeat: int) -> None:
     print()
     width = 36
     print(f"{'case':<{width}}  {'median ms':>9}  {'min ms':>8}  {'target':>9}  "
-          f"{'LAPACK ms':>9}  {'ratio':>5}  LAPACK work")
+          f"{'LAPACK ms':>9}  {'ratio':>5}  {'floor ms':>8}  LAPACK work")
     for name, (raw, analysis, target) in table.items():
         times = [1e3 * t for t in time_analysis(raw, analysis, repeat, WARMUP, TERMS)]
         calls = record_lapack(lambda raw=raw, analysis=analysis: analysis(fresh(raw)))
         lapack = 1e3 * time_replay(calls, repeat)
+        floor = 1e3 * time_replay(floor_calls(calls), repeat)
         median = statistics.median(times)
         goal = f"{target:>9.1f}" if target else f"{'':>9}"
         print(f"{name:<{width}}  {median:>9.2f}  {min(times):>8.2f}  {goal}  {lapack:>9.2f}  "
-              f"{median / lapack:>5.1f}  {count(calls)}")
+              f"{median / lapack:>5.1f}  {floor:>8.2f}  {count(calls)}")
     raws = study(21)
     times = []
     for i in range(WARMUP + max(3, repeat // 4)):
@@ -215,11 +240,12 @@ def print_table(v_flutter: float, repeat: int) -> None:
             times.append(time.perf_counter() - start)
     calls = record_lapack(lambda: flutter_batch([wingstore.load_case(r) for r in raws]))
     lapack = 1e3 * time_replay(calls, max(3, repeat // 4)) / len(raws)
+    floor = 1e3 * time_replay(floor_calls(calls), max(3, repeat // 4)) / len(raws)
     per = [1e3 * t / len(raws) for t in times]
     median = statistics.median(per)
     name = f"batch, Figs. 13-14 (per point of {len(raws)})"
     print(f"{name:<{width}}  {median:>9.2f}  {min(per):>8.2f}  {1e3 / POINTS_TARGET:>9.1f}  "
-          f"{lapack:>9.2f}  {median / lapack:>5.1f}  {count(calls)}")
+          f"{lapack:>9.2f}  {median / lapack:>5.1f}  {floor:>8.2f}  {count(calls)}")
     print(f"batch: {1e3 / median:.0f} points per second on one core "
           f"(target >= {POINTS_TARGET:.0f})")
 
