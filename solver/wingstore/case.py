@@ -478,9 +478,9 @@ def set_path(raw: Mapping[str, Any], path: str, value: Any) -> dict[str, Any]:
     """Copy of a case dict with ``path`` (``wing.sweep``, ``stores[1].offset``) set to ``value``.
 
     Only the sections and lists on the path are copied (``raw`` is left as it was, and
-    shares the others with the copy): a study builds every point's case this way, and a
-    deep copy was most of the time of checking its points.  Raises :class:`CaseError`
-    when the path does not name a key of the case.
+    shares the others with the copy): a study builds every point's case so
+    (:func:`put_path`), and a deep copy was most of the time of checking its points.
+    Raises :class:`CaseError` when the path does not name a key of the case.
 
     Examples
     --------
