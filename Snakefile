@@ -42,7 +42,7 @@ localrules: solve_quick, gather, figure, table1, report, all
 
 
 onstart:
-    if not workflow.use_threads:
+    if not getattr(workflow, "use_threads", True):  # a Snakemake without it: no note
         print("wingstore: note: without --force-use-threads every job starts a Snakemake "
               "of its own, which is much slower; workflow/run passes it (config/README.md)",
               file=sys.stderr)
