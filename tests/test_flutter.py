@@ -282,6 +282,28 @@ def _pk_sigma(model, p: complex, speed: float) -> np.ndarray:
     return np.linalg.svd(t, compute_uv=False)
 
 
+def test_a_crossing_is_refined_from_its_own_march_points(monkeypatch):
+    """A bracket's ends are consecutive march points of one steering root, so their vectors
+    match as the step control requires (MAC >= 0.9).  The lower end once held views of the
+    march's arrays, which later steps overwrote in place: the refinement of the Goland
+    flutter crossing (125 - 137.5 m/s) started from the vector of the march's last point,
+    MAC 0.72 against the upper end's."""
+    solver = wingstore.flutter_solver
+    seen = []
+
+    def refine(stack, brackets):
+        seen.extend(brackets)
+        return real(stack, brackets)
+
+    real = solver._refine
+    monkeypatch.setattr(solver, "_refine", refine)
+    wingstore.flutter(goland_dict())
+    assert len(seen) >= 2
+    for bracket in seen:
+        (_, lower, _, _), (_, upper, _, _) = bracket.ends
+        assert solver._mac(lower, upper) >= 0.9, (bracket.root, bracket.lo, bracket.hi)
+
+
 def test_a_vanished_pair_is_followed_on_the_real_axis():
     """The -45 deg wing of claim 8c (BCG strip theory): between 200 and 205 m/s the heavily
     damped 1st bending pair vanishes (the p-k equation is not analytic in p: two of its roots

@@ -558,7 +558,9 @@ def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
             lane = k[row]
             brackets.append(_Bracket(
                 int(lane), int(j), bool(gk[row, j] > 0), float(v_cur[lane]), float(v[i[row]]),
-                ((p_cur[lane, j], vec_cur[lane, j], d_cur[lane, j], dvec_cur[lane, j]),
+                # copies: the march overwrites vec_cur and dvec_cur in place
+                ((p_cur[lane, j], vec_cur[lane, j].copy(), d_cur[lane, j],
+                  dvec_cur[lane, j].copy()),
                  (pk[row, j], veck[row, j], dp[i[row], j], dvec[i[row], j]))))
         if divergence_speeds is not None:
             dist = np.abs(v[i] - divergence_speeds[k])
