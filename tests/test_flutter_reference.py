@@ -82,6 +82,36 @@ def test_flutter_batch_takes_one_max_speed_per_case():
         flutter_batch(raws, [300.0])
 
 
+def test_a_march_stopped_past_divergence_is_the_whole_range_below_it():
+    """flutter_batch's stop_past (the meeting's solutions): each march ends at its first
+    speed at or past the divergence speed of that kind, and everything below that speed is
+    the whole range's to the bit (the march up to there and every crossing it brackets);
+    a case without that divergence below the top is solved over the whole range.  Half
+    the cases, one kind each, in one batch (stop_past per case)."""
+    cases = RANDOM_CASES[::2]
+    kinds = ["dynamic", "static"] * (len(cases) // 2) + ["dynamic"] * (len(cases) % 2)
+    ended_early = {"dynamic": 0, "static": 0}
+    for full, got, kind in zip(flutter_batch(cases, MAX_SPEED),
+                               flutter_batch(cases, MAX_SPEED, kinds), kinds, strict=True):
+        reached = got.max_speed_m_s
+        v_d = (full.divergence_speed_m_s if kind == "dynamic"
+               else full.static_divergence_speed_m_s)
+        if v_d is None or v_d > reached:
+            assert reached == MAX_SPEED
+        else:
+            assert v_d <= reached <= v_d + MAX_SPEED / 40  # within the march's base step
+            ended_early[kind] += reached < MAX_SPEED
+        assert got.crossings == tuple(c for c in full.crossings if c.speed_m_s <= reached)
+        below = full.flutter_speed_m_s is not None and full.flutter_speed_m_s <= reached
+        assert got.flutter_speed_m_s == (full.flutter_speed_m_s if below else None)
+        assert got.static_divergence_speed_m_s == full.static_divergence_speed_m_s
+    assert min(ended_early.values()) >= 3, ended_early
+    with pytest.raises(wingstore.CaseError, match="stop_past"):
+        flutter_batch(cases[:2], MAX_SPEED, "dynamc")
+    with pytest.raises(wingstore.CaseError, match="stop_past"):
+        flutter_batch(cases[:2], MAX_SPEED, ["static"])
+
+
 def test_vg_batch_gives_the_single_point_answers():
     speeds = np.linspace(10.0, 300.0, 30)
     raws = RANDOM_CASES[:6]

@@ -153,6 +153,31 @@ def test_meeting_batch_gives_the_single_case_answers(side_by_side, monkeypatch):
         assert all((m.sweep_deg is None) == (kind == "static") for m in together)
 
 
+def test_meeting_with_marches_stopped_past_divergence_is_the_whole_range_meeting(monkeypatch):
+    """The meeting's flutter solutions end just past V_D (flutter_batch's stop_past), and
+    the whole range is solved only where Brent's method needs the value of V_F - V_D: the
+    same meetings to the bit as with every solution over the whole range."""
+    cases = [goland_dict(), goland_dict(stores=[{"mass_ratio": 0.7, "position": 0.5,
+                                                 "offset": 0.3, "gyration": 0.1}])]
+    real, asked = meeting.flutter_batch, []
+
+    def counted(cases, max_speed, stop_past):
+        asked.extend(stop_past)
+        return real(cases, max_speed, stop_past)
+
+    for kind in ("dynamic", "static"):
+        monkeypatch.setattr(meeting, "flutter_batch", counted)
+        got = meeting.meeting_batch(cases, kind, (-65.0, -25.0))
+        monkeypatch.setattr(meeting, "flutter_batch", lambda cases, top, _: real(cases, top))
+        want = meeting.meeting_batch(cases, kind, (-65.0, -25.0))
+        for g, w in zip(got, want, strict=True):
+            assert g.sweep_deg is not None
+            assert (g.sweep_deg, g.speed_m_s, g.gap) == (w.sweep_deg, w.speed_m_s, w.gap)
+            assert g.flutter.crossings == tuple(c for c in w.flutter.crossings
+                                                if c.speed_m_s <= g.flutter.max_speed_m_s)
+    assert 0 < asked.count(None) < asked.count("dynamic") + asked.count("static")
+
+
 def test_meeting_batch_with_a_failing_round_raises_and_does_not_hang(monkeypatch):
     """A flutter_batch that raises for one search's sweep raises in every search of that
     round; the searches end (none waits for another for ever) and meeting_batch raises,

@@ -17,6 +17,7 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal, get_args
 
 import numpy as np
 import scipy.linalg
@@ -27,8 +28,12 @@ from .static import divergence
 from .structure import Galerkin
 from .vibration import character, galerkin_modes
 
-__all__ = ["DEFAULT_MAX_SPEED", "VG", "Crossing", "Flutter", "flutter", "flutter_batch", "vg",
-           "vg_batch"]
+__all__ = ["DEFAULT_MAX_SPEED", "VG", "Crossing", "DivergenceKind", "Flutter", "flutter",
+           "flutter_batch", "vg", "vg_batch"]
+
+#: The two divergence speeds: the dynamic system's (p = 0 of the flutter equations, lift
+#: slope 2 pi) and the static one of Eq. (18) with the case's lift slope.
+DivergenceKind = Literal["dynamic", "static"]
 
 #: Smallest reduced frequency at which the aerodynamic matrices are evaluated: below it
 #: a root is static (divergence), and Im Q / w would grow like log k.
@@ -426,20 +431,24 @@ class _Bracket:
 
 @dataclass
 class _Lanes:
-    """The result of marching lanes: crossing brackets, the march points that vg reports,
-    the root nearest p = 0 at the point nearest each lane's divergence speed."""
+    """The result of marching lanes: crossing brackets, the speed each reached, the march
+    points that vg reports, the root nearest p = 0 at the point nearest each lane's
+    divergence speed."""
 
     controlled: np.ndarray
     brackets: list[_Bracket]
+    reached: np.ndarray | None = None
     stop_p: np.ndarray | None = None
     stop_ok: np.ndarray | None = None
     near_divergence: np.ndarray | None = None
 
 
 def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
-           divergence_speeds: np.ndarray | None = None) -> _Lanes:
+           divergence_speeds: np.ndarray | None = None, until: np.ndarray | None = None
+           ) -> _Lanes:
     """Follow every root of every model of ``stack`` from the natural modes through its
-    speeds ``stops`` (models, stops; ascending), all models in lockstep.
+    speeds ``stops`` (models, stops; ascending), all models in lockstep; a model with a
+    speed ``until`` ends at its first march point at or past it.
 
     Each step predicts the roots from the last two march points (cubic Hermite in speed,
     with the tangents of :meth:`_Stack.solve`) and corrects them with Newton.  A model's
@@ -481,6 +490,7 @@ def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
     if divergence_speeds is not None:
         best = np.abs(divergence_speeds)  # distance from V = 0
         out.near_divergence = p_cur.copy()
+    until = np.full(L, np.inf) if until is None else until
     active = lanes
     while active.size:
         a = active
@@ -580,7 +590,8 @@ def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
         steer_cur[k] = tight[i]
         points[k] += 1
         at[k[reached]] += 1
-        active = lanes[at < nstops]
+        active = lanes[(at < nstops) & (v_cur < until)]
+    out.reached = v_cur
     return out
 
 
@@ -744,7 +755,9 @@ def _flutter_result(model: _Model, lanes: _Lanes, index: int, brackets: list[_Br
 
 
 def flutter_batch(cases: Sequence[Case | dict], max_speed: float | Sequence[float]
-                  = DEFAULT_MAX_SPEED) -> list[Flutter]:
+                  = DEFAULT_MAX_SPEED,
+                  stop_past: DivergenceKind | Sequence[DivergenceKind | None] | None = None
+                  ) -> list[Flutter]:
     """:func:`flutter` of many cases, solved together: the same answers, point by point.
 
     The cases are grouped by basis size (number of natural modes); each group's speed
@@ -752,7 +765,13 @@ def flutter_batch(cases: Sequence[Case | dict], max_speed: float | Sequence[floa
     cases at once, and the crossings of all its cases are refined together.  Each case
     keeps its own step control, so the result for a case does not depend on the others.
 
-    ``max_speed`` is one top speed for all, or one per case (m/s).
+    ``max_speed`` is one top speed for all, or one per case (m/s).  ``stop_past`` (one for
+    all, or one per case; None: the whole range) ends a case's march at its first speed at
+    or past its divergence speed of that kind (DivergenceKind), which is all that a
+    question about the flutter below divergence needs (:mod:`wingstore.meeting`).  That
+    solution's ``max_speed_m_s`` is the speed reached, and below it everything is what the
+    whole range gives, to the bit: the march up to there is the same, and so is every
+    crossing it brackets (test).
 
     Examples
     --------
@@ -768,23 +787,33 @@ def flutter_batch(cases: Sequence[Case | dict], max_speed: float | Sequence[floa
     if len(tops) != len(cases):
         raise CaseError(f"max_speed: {len(tops)} speeds for {len(cases)} cases")
     tops = [_check_speed("max_speed", v) for v in tops]
+    kinds = ([stop_past] * len(cases) if stop_past is None or isinstance(stop_past, str)
+             else list(stop_past))
+    if len(kinds) != len(cases) or not set(kinds) <= {None, *get_args(DivergenceKind)}:
+        raise CaseError(f"stop_past = {stop_past!r}: must be one of "
+                        f"{', '.join(get_args(DivergenceKind))} or None, for all cases or "
+                        f"one per case ({len(cases)})")
     models = [_Model(c) for c in cases]
     cache: dict = {}
+    static = [_static_divergence(c, cache) for c in cases]
     out: list[Flutter | None] = [None] * len(cases)
     for members in _groups(models):
         stack = _Stack([models[i] for i in members])
         top = np.array([tops[i] for i in members])
         stops = np.linspace(top / BASE_STEPS, top, BASE_STEPS, axis=1)
         v_div = [models[i].quasi_steady_divergence() for i in members]
+        speed = {"dynamic": v_div, "static": [static[i] for i in members]}
+        until = np.array([np.inf if kinds[i] is None or speed[kinds[i]][n] is None
+                          else speed[kinds[i]][n] for n, i in enumerate(members)])
         lanes = _march(stack, stops, divergence_speeds=np.array(
-            [np.inf if v is None else v for v in v_div]))
+            [np.inf if v is None else v for v in v_div]), until=until)
         brackets = sorted(lanes.brackets, key=lambda br: (br.lane, br.root, br.lo))
         found = _refine(stack, brackets)
         for n, i in enumerate(members):
             mine = [k for k, br in enumerate(brackets) if br.lane == n]
             out[i] = _flutter_result(models[i], lanes, n, [brackets[k] for k in mine],
-                                     [found[k] for k in mine], v_div[n],
-                                     _static_divergence(cases[i], cache), tops[i])
+                                     [found[k] for k in mine], v_div[n], static[i],
+                                     float(lanes.reached[n]))
     return out
 
 

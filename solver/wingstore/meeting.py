@@ -16,17 +16,18 @@ import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 import scipy.optimize
 
 from .case import Case, CaseError, load_case
-from .flutter_solver import Flutter, flutter_batch
+from .flutter_solver import DivergenceKind, Flutter, flutter_batch
 
 __all__ = ["DivergenceKind", "Meeting", "meeting", "meeting_batch"]
 
-DivergenceKind = Literal["dynamic", "static"]
+#: A request for flutter solutions: the cases, and where their marches may end
+#: (flutter_batch's stop_past).
+Solve = Callable[[list[Case], DivergenceKind | None], list[Flutter]]
 
 #: Sweep step of the scan that brackets the meeting before it is refined, deg.
 SCAN_STEP = 5.0
@@ -44,8 +45,10 @@ SIDE_BY_SIDE = 16
 class Meeting:
     """The sweep at which flutter meets divergence (``None`` where they do not meet).
 
-    ``flutter`` is the flutter solution at that sweep; ``gap`` the relative difference
-    |V_F - V_D| / V_D there (0 for a true meeting, large where V_F jumps instead).
+    ``flutter`` is the flutter solution at that sweep, usually solved only up to just past
+    the divergence speed (its ``max_speed_m_s``; :func:`meeting`); ``gap`` the relative
+    difference |V_F - V_D| / V_D there (0 for a true meeting, large where V_F jumps
+    instead).
     """
 
     sweep_deg: float | None
@@ -71,6 +74,11 @@ def meeting(case: Case | dict, divergence: DivergenceKind = "dynamic",
     The case's own sweep is ignored.  A scan in SCAN_STEP brackets the sign change of
     V_F - V_D (no flutter below ``max_speed`` counts as V_F above V_D, no divergence as
     V_D above V_F), solved together; Brent's method refines it to SWEEP_TOLERANCE.
+
+    Each flutter solution is marched only to just past V_D (flutter_batch's ``stop_past``):
+    where it finds no flutter below, V_F >= V_D is all the scan needs, and the whole range
+    is solved only where Brent's method needs the value of V_F - V_D: half the work of
+    whole-range solutions, and the same meeting to the bit (docs/theory.md section 9).
 
     Examples
     --------
@@ -103,12 +111,13 @@ def meeting_batch(cases: Sequence[Case | dict], divergence: DivergenceKind = "dy
         return [m for k in range(0, len(cases), SIDE_BY_SIDE) for m in meeting_batch(
             cases[k : k + SIDE_BY_SIDE], divergence, sweep_range, max_speed)]
     if len(cases) == 1:
-        return [_search(cases[0], divergence, lo, hi, lambda at: flutter_batch(at, max_speed))]
+        return [_search(cases[0], divergence, lo, hi, max_speed,
+                        lambda at, stop_past: flutter_batch(at, max_speed, stop_past))]
     lockstep = _Lockstep(len(cases), max_speed)
 
     def search(case: Case) -> Meeting:
         try:
-            return _search(case, divergence, lo, hi, lockstep)
+            return _search(case, divergence, lo, hi, max_speed, lockstep)
         finally:
             lockstep.leave()
 
@@ -130,14 +139,15 @@ class _Lockstep:
     def __init__(self, searches: int, max_speed: float):
         self.running = searches
         self.max_speed = max_speed
-        self.waiting: list[tuple[list[Case], list]] = []  # (cases, the box for the answer)
+        # (cases, their stop_past, the box for the answer)
+        self.waiting: list[tuple[list[Case], DivergenceKind | None, list]] = []
         self.ready = threading.Condition()
         self.stopped = False
 
-    def __call__(self, cases: list[Case]) -> list[Flutter]:
+    def __call__(self, cases: list[Case], stop_past: DivergenceKind | None) -> list[Flutter]:
         box: list = []
         with self.ready:
-            self.waiting.append((cases, box))
+            self.waiting.append((cases, stop_past, box))
             self._serve_if_all_asked()
             self.ready.wait_for(lambda: bool(box) or self.stopped)
         if not box:
@@ -159,13 +169,14 @@ class _Lockstep:
     def _serve_if_all_asked(self) -> None:
         if not self.waiting or len(self.waiting) < self.running or self.stopped:
             return
-        every = [c for cases, _ in self.waiting for c in cases]
+        every = [c for cases, _, _ in self.waiting for c in cases]
+        kinds = [kind for cases, kind, _ in self.waiting for _ in cases]
         try:
-            solved: list | BaseException = flutter_batch(every, self.max_speed)
+            solved: list | BaseException = flutter_batch(every, self.max_speed, kinds)
         except Exception as exc:  # every search that asked gets it
             solved = exc
         start = 0
-        for cases, box in self.waiting:
+        for cases, _, box in self.waiting:
             box.append(solved if isinstance(solved, BaseException)
                        else solved[start : start + len(cases)])
             start += len(cases)
@@ -177,29 +188,42 @@ class _Stopped(Exception):
     """A search's request after the searches were stopped (meeting_batch interrupted)."""
 
 
-def _search(case: Case, divergence: DivergenceKind, lo: float, hi: float,
-            solve_all: Callable[[list[Case]], list[Flutter]]) -> Meeting:
+def _search(case: Case, divergence: DivergenceKind, lo: float, hi: float, max_speed: float,
+            solve_all: Solve) -> Meeting:
     """One case's meeting (:func:`meeting`), its flutter solutions from ``solve_all``."""
-    solved: dict[float, tuple[float, Flutter, float | None]] = {}
+    # sweep -> (V_F - V_D or None, the solution, V_D)
+    solved: dict[float, tuple[float | None, Flutter, float | None]] = {}
 
-    def solve(sweeps: list[float]) -> None:
-        """V_F - V_D at each sweep, m/s (signed infinities where one is missing)."""
+    def solve(sweeps: list[float], stop_past: DivergenceKind | None) -> None:
+        """V_F - V_D at each sweep, m/s (signed infinities where one is missing), or None
+        where the march ended past V_D with no flutter below: then only V_F >= V_D is known
+        (no later onset can lie below the speed it reached)."""
         cases = [case.replace("wing.sweep", float(s)) for s in sweeps]
-        for sweep, solution in zip(sweeps, solve_all(cases), strict=True):
+        for sweep, solution in zip(sweeps, solve_all(cases, stop_past), strict=True):
             v_d = _divergence_speed(solution, divergence)
             v_f = solution.flutter_speed_m_s
+            if v_f is None and solution.max_speed_m_s < max_speed:
+                solved[sweep] = (None, solution, v_d)
+                continue
             value = (math.inf if v_f is None else v_f) - (math.inf if v_d is None else v_d)
             solved[sweep] = (0.0 if math.isnan(value) else value, solution, v_d)
 
+    def at_or_above(sweep: float) -> bool:
+        """V_F >= V_D at a solved sweep."""
+        value = solved[sweep][0]
+        return value is None or value >= 0.0
+
     def excess(sweep: float) -> float:
         if sweep not in solved:
-            solve([sweep])
+            solve([sweep], divergence)
+        if solved[sweep][0] is None:
+            solve([sweep], None)
         return solved[sweep][0]
 
     grid = np.unique(np.append(np.arange(hi, lo, -SCAN_STEP), lo))[::-1]  # hi -> lo
-    solve([float(s) for s in grid])  # the scan's points together (flutter_batch)
+    solve([float(s) for s in grid], divergence)  # the scan's points together (flutter_batch)
     for upper, lower in itertools.pairwise(grid):
-        if excess(upper) < 0.0 <= excess(lower):
+        if not at_or_above(upper) and at_or_above(lower):
             break
     else:
         return Meeting(None, None, None, None)

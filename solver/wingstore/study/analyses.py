@@ -437,7 +437,7 @@ ANALYSES: dict[str, Analysis] = {
          "meeting_speed": Output((), _MS, "divergence speed at the meeting", "V_F = V_D"),
          "meeting_gap": Output((), "1", "|V_F - V_D| / V_D at the meeting (0: they meet)"),
          **_FLUTTER_OUTPUTS},
-        _meeting, _meeting_many, point_seconds={"strip": 0.8, "dlm": 15.0}),
+        _meeting, _meeting_many, point_seconds={"strip": 0.4, "dlm": 15.0}),
 }
 
 
