@@ -8,6 +8,7 @@ and the mesh convergence study (bench/dlm_convergence.py, docs/validation.md sec
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 from pathlib import Path
@@ -143,7 +144,7 @@ def _full_span_load(kappa: float) -> complex:
     tip to tip, left to right) solved with no symmetry at all, for _field."""
     grid = dlm.aerogrid(dlm.lattice(dlm.Planform(12.192, 1.8288, 0.0),
                                     dlm.Mesh.uniform(4, 24)) - [0.0, 6.096, 0.0])
-    cp = -np.linalg.inv(dlm._aic(grid, 0.0, kappa)) @ _field(grid["offset_j"], kappa)
+    cp = -np.linalg.inv(dlm._aic(grid, 0.0, [kappa])[0]) @ _field(grid["offset_j"], kappa)
     return (cp * grid["A"])[grid["offset_l"][:, 1] > 0].sum()
 
 
@@ -181,10 +182,38 @@ def test_symmetric_aic_is_the_right_rows_of_the_whole_mirrored_lattice(sweep, me
     n = corners.shape[0]
     for kappa in (0.0, 0.4, 3.0):
         whole = dlm._aic(dlm.aerogrid(np.concatenate([corners, dlm._mirror(corners)])),
-                         mesh.mach, kappa)
+                         mesh.mach, [kappa])[0]
         want = whole[:n, :n] + whole[:n, n:]
-        np.testing.assert_allclose(dlm._symmetric_aic(planform, mesh, kappa), want, rtol=0,
-                                   atol=1e-13 * np.abs(want).max())
+        np.testing.assert_allclose(dlm._symmetric_aic(planform, mesh, [kappa])[0], want,
+                                   rtol=0, atol=1e-13 * np.abs(want).max())
+
+
+@pytest.mark.parametrize(("sweep", "mesh"), [(-30.0, dlm.Mesh.uniform(8, 24)),
+                                           (25.0, dlm.Mesh(3, (0.0, 0.2, 0.3, 0.7, 1.0), 0.5))])
+def test_doublet_increment_is_panelaeros_calc_ajj(sweep, mesh, monkeypatch):
+    """_doublet_increment, the kernel of all a table's k at once, against panelaero's own
+    DLM.calc_Ajj one k at a time: on both blocks of _symmetric_aic (receivers loaded by
+    their half wing and by its mirror image, whose boxes lie outboard of, ahead of and
+    across the receivers), swept either way, Mach 0 and 0.5, equal and unequal strips,
+    at every k of the table (0 included, where both are 0); in chunks of k too."""
+    _, module = dlm._panelaero()
+    planform = dlm.Planform(6.096, 1.8288, sweep)
+    kappas = np.array(dlm.K_GRID) * math.cos(math.radians(sweep)) / 0.9144
+    for mirror in (False, True):
+        grid = dlm._block_lattice(planform, mesh, mirror)[0]
+        with np.errstate(all="ignore"):
+            want = np.array([module.calc_Ajj(copy.deepcopy(grid), mesh.mach, kappa)
+                             if kappa else np.zeros((grid["n"], grid["n"]))
+                             for kappa in kappas])
+        got = dlm._doublet_increment(grid, mesh.mach, kappas)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-13 * np.abs(want).max())
+        assert not got[0].any()
+    monkeypatch.setattr(dlm, "KERNEL_CHUNK", 1)  # one k at a time
+    np.testing.assert_allclose(dlm._doublet_increment(grid, mesh.mach, kappas), got, rtol=0,
+                               atol=1e-15 * np.abs(got).max())  # numpy's SIMD: roundoff
+    tilted = dict(grid, offset_P3=grid["offset_P3"] + [0.0, 0.0, 0.01])
+    with pytest.raises(ValueError, match="planar"):
+        dlm._doublet_increment(tilted, mesh.mach, kappas)
 
 
 def test_panelaero_xz_symmetry_root_cause():
@@ -226,8 +255,9 @@ def test_spline_table_against_direct_evaluation_and_its_tail():
     aero = dlm.DLMAero(gal, basis)
     coupling = dlm._Coupling(gal, basis)
     b, speed = case.wing.chord / 2, 100.0
-    for kb in (0.03, 0.13, 0.35, 0.45, 0.7, 1.1, 2.75):
-        direct = 0.5 * case.flow.density * speed**2 * coupling.qhat(kb / b)
+    kbs = (0.03, 0.13, 0.35, 0.45, 0.7, 1.1, 2.75)
+    for kb, direct in zip(kbs, 0.5 * case.flow.density * speed**2
+                          * coupling.qhat([kb / b for kb in kbs]), strict=True):
         got = aero.matrix(np.array([kb * speed / b]), speed)[0]
         assert np.abs(got - direct).max() < 1e-4 * np.abs(direct).max(), kb
     top = dlm.K_GRID[-1] * speed / b
@@ -294,9 +324,9 @@ def test_influence_matrices_cached_per_planform_mesh_mach_and_k(tmp_path, monkey
     calls = []
     aic = dlm._symmetric_aic
     monkeypatch.setattr(dlm, "_symmetric_aic",
-                        lambda *a: calls.append((a[1].mach, a[2])) or aic(*a))
+                        lambda *a: calls.extend((a[1].mach, k) for k in a[2]) or aic(*a))
     monkeypatch.setenv(dlm.CACHE_ENV, str(tmp_path))
-    dlm.symmetric_qjj.cache_clear()
+    dlm._MEMORY.clear()
     first = dlm_dict(2, 6)
     gal = Galerkin(wingstore.load_case(first))
     aerodynamics(gal, np.eye(gal.size)[:, :2])
@@ -310,18 +340,18 @@ def test_influence_matrices_cached_per_planform_mesh_mach_and_k(tmp_path, monkey
     wingstore.divergence(other)  # the steady table's k = 0 entry
     assert len(calls) == len(dlm.K_GRID)
     assert len(list(tmp_path.glob("qsym-*.npy"))) == len(dlm.K_GRID)
-    dlm.symmetric_qjj.cache_clear()  # as a new process: from disk, bit for bit
+    dlm._MEMORY.clear()  # as a new process: from disk, bit for bit
     again = wingstore.flutter(other, max_speed=400.0)
     assert again == f and len(calls) == len(dlm.K_GRID)
     wingstore.divergence(dlm_dict(2, 6, flow={"mach": 0.3}))
     assert calls[-1] == (0.3, 0.0)
     damaged = sorted(tmp_path.glob("qsym-*.npy"))[0]
     damaged.write_bytes(b"not a matrix")  # computed again and replaced
-    dlm.symmetric_qjj.cache_clear()
+    dlm._MEMORY.clear()
     wingstore.flutter(other, max_speed=400.0)
     assert len(calls) == len(dlm.K_GRID) + 2 and damaged.stat().st_size > 100
     monkeypatch.setenv(dlm.CACHE_ENV, str(damaged / "below-a-file"))  # cannot be written
-    dlm.symmetric_qjj.cache_clear()
+    dlm._MEMORY.clear()
     assert wingstore.flutter(other, max_speed=400.0) == f
 
 

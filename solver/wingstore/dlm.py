@@ -2,8 +2,10 @@
 
 The lifting-surface alternative to the strip theory of :mod:`wingstore.aero`: the
 steady vortex lattice plus the doublet-lattice increment of DLR's panelaero
-(DLR-AE/PanelAero, BSD-3; the DLM of Albano & Rodden 1969) on the streamwise
-parallelogram planform of the swept wing and its explicit mirror image.  Flutter and
+(DLR-AE/PanelAero, BSD-3; the DLM of Albano & Rodden 1969; its increment re-expressed
+here for the planar lattice and all of a table's k at once, :func:`_doublet_increment`)
+on the streamwise parallelogram planform of the swept wing and its explicit mirror
+image.  Flutter and
 V-g use the generalized aerodynamic forces Q_hh(k) (:class:`DLMAero`), static response
 and divergence the steady (k = 0) vortex-lattice limit of the same lattice
 (:func:`static_aero`).  Derivation, conventions and validation: docs/theory.md
@@ -21,6 +23,9 @@ import copy
 import hashlib
 import math
 import os
+import threading
+from collections import OrderedDict
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib.metadata import version
@@ -33,7 +38,7 @@ from .case import Case
 from .structure import Galerkin
 
 __all__ = ["CACHE_ENV", "K_GRID", "DLMAero", "Mesh", "Planform", "aerogrid", "lattice",
-           "static_aero", "symmetric_qjj"]
+           "static_aero", "symmetric_qjj", "symmetric_qjjs"]
 
 #: Reduced frequencies k = w b / (V cos L) of the modal table (the solver's k: on the
 #: streamwise semichord b / cos L), cubic spline between them (theory.md Eq. T7b.5).
@@ -44,6 +49,15 @@ CACHE_ENV = "WINGSTORE_DLM_CACHE"
 #: Q_sym(k) matrices kept in memory: four modal tables (a study ordered with the sweep
 #: outermost meets its planforms one after another).  12 MB a table at 8 x 24 boxes.
 CACHE_ENTRIES = 4 * len(K_GRID)
+#: Kernel pairs times reduced frequencies that _doublet_increment holds at once (the
+#: memory of its complex temporaries: 16 MB each).
+KERNEL_CHUNK = 2**20
+#: Laschka's exponential approximation of u / sqrt(1 + u^2) (coefficients a_n, exponent
+#: c): Rodden, Giesing & Kalman 1971, Eq. A.4, as read in Blair 1992, p. 89, and panelaero
+#: (DLM.py, laschka_approximation).
+LASCHKA_A = (0.24186198, -2.7918027, 24.991079, -111.59196, 271.43549, -305.75288,
+             -41.183630, 545.98537, -644.78155, 328.72755, -64.279511)
+LASCHKA_C = 0.372
 
 
 def _panelaero():
@@ -163,18 +177,15 @@ def aerogrid(corners: np.ndarray) -> dict:
     }
 
 
-def _aic(grid: dict, mach: float, kappa: float, steady: np.ndarray | None = None
+def _aic(grid: dict, mach: float, kappas: Sequence[float], steady: np.ndarray | None = None
          ) -> np.ndarray:
-    """A = VLM.calc_Ajj + DLM.calc_Ajj (normalwash per delta cp), k = kappa = w / V in 1/m
-    (panelaero's k); Q_jj = -A^-1 (theory.md Eq. T7b.4).  ``steady``: the VLM part of this
-    grid, if computed already (it does not depend on k)."""
+    """A = VLM.calc_Ajj + DLM.calc_Ajj (normalwash per delta cp) at each k = kappa = w / V
+    in 1/m (panelaero's k), (len(kappas), receivers, senders); Q_jj = -A^-1 (theory.md
+    Eq. T7b.4).  ``steady``: the VLM part of this grid, if computed already (it does not
+    depend on k)."""
     if steady is None:
         steady = _steady_aic(grid, mach)
-    if kappa == 0.0:
-        return steady
-    _, dlm = _panelaero()
-    with np.errstate(all="ignore"):  # the DLM part is the oscillatory increment only
-        return steady + dlm.calc_Ajj(copy.deepcopy(grid), mach, kappa)
+    return steady + _doublet_increment(grid, mach, kappas)
 
 
 def _steady_aic(grid: dict, mach: float) -> np.ndarray:
@@ -185,9 +196,87 @@ def _steady_aic(grid: dict, mach: float) -> np.ndarray:
         return vlm.calc_Ajj(copy.deepcopy(grid), mach)[0].astype(complex)
 
 
-def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
-    """A_RR + A_RL (n, n) of the full-span lattice (theory.md Eq. T7b.4): the right half's
-    collocation points, loaded by the right half and by its mirror image.
+def _doublet_increment(grid: dict, mach: float, kappas: Sequence[float]) -> np.ndarray:
+    """panelaero's DLM.calc_Ajj (the oscillatory increment; parabolic approximation of the
+    kernel across a box, Laschka's approximation of its integrals) at each kappa, for a
+    planar grid: (len(kappas), receivers, senders), 0 at kappa = 0 as in panelaero.
+
+    The same formulas (Rodden, Giesing & Kalman 1971, Eqs. 4-16, 27-34, A.1-A.5; theory.md
+    section 7b, "The kernel"), computed once for all of a table's k: everything but the
+    terms in k r_1 depends only on the geometry (the 11 exponentials exp(-n c |u_1|) of
+    Laschka's sum among it), and on a planar lattice (z-bar = 0, no dihedral) the
+    nonplanar part D2 is zero.  Equal to panelaero's to roundoff (tests/test_dlm.py)."""
+    pr, pm, pp, ps = (grid[key] for key in ("offset_j", "offset_P1", "offset_P3", "offset_l"))
+    plane = pr[0, 2]
+    if (np.any(grid["N"][:, :2] != 0.0) or np.any(pp[:, 1] <= pm[:, 1])
+            or any(np.any(q[:, 2] != plane) for q in (pr, pm, pp))):
+        raise ValueError("_doublet_increment: the lattice must be planar, boxes left to right")
+    kappas = np.asarray(kappas, dtype=float)
+    out = np.zeros((kappas.size, pr.shape[0], ps.shape[0]), dtype=complex)
+    e = 0.5 * np.abs(pp[:, 1] - pm[:, 1])  # the sending box's semiwidth (Eq. 4's e)
+    tan_l = (pp[:, 0] - pm[:, 0]) / (2.0 * e)
+    x = pr[:, None, 0] - ps[None, :, 0]
+    y = pr[:, None, 1] - ps[None, :, 1]  # y-bar (boxes left to right: cos gamma = 1)
+    beta2 = 1.0 - mach**2
+    geometry = []
+    with np.errstate(all="ignore"):  # r_1 = 0 (Eq. 4) is set apart below, as in panelaero
+        for e_bar in (-e, e, 0.0):  # the box's left end, right end and middle
+            xe = x - e_bar * tan_l
+            r1 = np.abs(y - e_bar)  # Eq. 4
+            big_r = np.sqrt(xe * xe + beta2 * r1 * r1)  # Eq. 10
+            u1 = (mach * big_r - xe) / (beta2 * r1)  # Eq. 11
+            w = np.abs(u1)
+            decays = [np.exp(-n * LASCHKA_C * w) for n in range(1, len(LASCHKA_A) + 1)]
+            steady = -1.0 - xe / big_r  # K_10, Eq. 15: subtracted (the VLM has it)
+            geometry.append((xe, r1, big_r, u1, w, decays, steady))
+        chunk = max(1, KERNEL_CHUNK // max(1, x.size))
+        live = np.flatnonzero(kappas != 0.0)
+        for start in range(0, live.size, chunk):
+            sel = live[start : start + chunk]
+            kappa = kappas[sel, None, None]
+            p1m, p1p, p1s = (_planar_p1(kappa, mach, x, g) for g in geometry)
+            e2 = e * e
+            a1 = (p1m - 2.0 * p1s + p1p) / (2.0 * e2)  # Eq. 28
+            b1 = (p1p - p1m) / (2.0 * e)  # Eq. 29
+            f = 2.0 * e / (y * y - e2)  # Eq. 31a (planar)
+            log = np.log((y - e) ** 2 / (y + e) ** 2)
+            out[sel] = grid["l"] / (8.0 * np.pi) * (  # Eq. 34, with C_1 = P_1s (Eq. 30)
+                (y * y * a1 + y * b1 + p1s) * f + (0.5 * b1 + y * a1) * log + 2.0 * e * a1)
+    return out
+
+
+def _planar_p1(kappa: np.ndarray, mach: float, x: np.ndarray, geometry: tuple
+               ) -> np.ndarray:
+    """P_1 (Eq. 27b, T_1 = 1 on a planar lattice) at one point of the sending boxes, at
+    each kappa (K, 1, 1), from the point's geometry (_doublet_increment)."""
+    xe, r1, big_r, u1, w, decays, steady = geometry
+    k1 = kappa * r1  # Eq. 12
+    k1sq = k1 * k1
+    # Laschka: I_0 = sum a_n exp(-n c u) (n c - i k_1) / (n^2 c^2 + k_1^2) (Eq. A.4) at u =
+    # |u_1| (s) and at u = 0 (t), real sums: I_0 = s_1 - i k_1 s_0
+    s0 = s1 = t0 = 0.0
+    for n, (a, decay) in enumerate(zip(LASCHKA_A, decays, strict=True), start=1):
+        nc = n * LASCHKA_C
+        term = a / (nc * nc + k1sq)
+        t0 = t0 + term
+        term = term * decay
+        s0 = s0 + term
+        s1 = s1 + nc * term
+    ejku = np.exp(-1j * k1 * u1)
+    ahead = u1 >= 0.0
+    # I_1(u) = (1 - u / sqrt(1 + u^2) - i k_1 I_0(u)) exp(-i k_1 u) (Eq. A.1) at u = |u_1|;
+    # for u_1 < 0, I_1 = 2 Re I_1(0) - Re I_1(-u_1) + i Im I_1(-u_1) (Eq. A.5)
+    i1 = (1.0 - w / np.sqrt(1.0 + w * w) - k1sq * s0 - 1j * k1 * s1) * np.where(
+        ahead, ejku, ejku.conj())
+    i1 = np.where(ahead, i1, 2.0 * (1.0 - k1sq * t0) - i1.real + 1j * i1.imag)
+    k_1 = -i1 - ejku * (mach * r1 / big_r / np.sqrt(1.0 + u1 * u1))  # K_1, Eq. 7
+    k_1 = np.where(r1 == 0.0, np.where(x >= 0.0, -2.0, 0.0), k_1)  # r_1 = 0 (panelaero)
+    return steady - k_1 * np.exp(-1j * kappa * xe)
+
+
+def _symmetric_aic(planform: Planform, mesh: Mesh, kappas: Sequence[float]) -> np.ndarray:
+    """A_RR + A_RL (len(kappas), n, n) of the full-span lattice (theory.md Eq. T7b.4): the
+    right half's collocation points, loaded by the right half and by its mirror image.
 
     panelaero's calc_Ajj takes the receiving points ('offset_j') and their normals ('N')
     from the rows of its grid and everything else from the sending boxes, pair by pair,
@@ -205,8 +294,9 @@ def _symmetric_aic(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
     pair of these grids does either (receivers sit mid-strip, at 3/4 of a box's chord).
     The lattice is planar, so the relative dihedral that calc_Ajj forms from the sending
     boxes alone is zero, as it is in the whole lattice."""
-    a = _block(planform, mesh, kappa, mirror=False) + _block(planform, mesh, kappa, mirror=True)
-    return a.reshape(mesh.boxes, mesh.boxes)
+    a = (_block(planform, mesh, kappas, mirror=False)
+         + _block(planform, mesh, kappas, mirror=True))
+    return a.reshape(len(kappas), mesh.boxes, mesh.boxes)
 
 
 def _offsets(count: int) -> tuple[np.ndarray, ...]:
@@ -243,13 +333,14 @@ def _block_lattice(planform: Planform, mesh: Mesh, mirror: bool
     return grid, rows, strips, steady
 
 
-def _block(planform: Planform, mesh: Mesh, kappa: float, mirror: bool) -> np.ndarray:
-    """A_RR (or with ``mirror`` A_RL) as (b, a, d, c): receiving strip and row, sending
-    strip and row."""
+def _block(planform: Planform, mesh: Mesh, kappas: Sequence[float], mirror: bool
+           ) -> np.ndarray:
+    """A_RR (or with ``mirror`` A_RL) at each kappa as (kappa, b, a, d, c): receiving
+    strip and row, sending strip and row."""
     grid, rows, strips, steady = _block_lattice(planform, mesh, mirror)
-    g = _aic(grid, mesh.mach, kappa, steady).reshape(strips[0].size, rows[0].size,
-                                                     strips[1].size, rows[1].size)
-    return g[strips[2][:, None, :, None], rows[2][None, :, None, :],
+    g = _aic(grid, mesh.mach, kappas, steady).reshape(
+        len(kappas), strips[0].size, rows[0].size, strips[1].size, rows[1].size)
+    return g[:, strips[2][:, None, :, None], rows[2][None, :, None, :],
              strips[3][:, None, :, None], rows[3][None, :, None, :]]
 
 
@@ -270,7 +361,6 @@ def _panelaero_version() -> str:
     return version("panelaero")  # importlib.metadata reads the installed files: 1 ms
 
 
-@lru_cache(maxsize=CACHE_ENTRIES)
 def symmetric_qjj(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
     """Q_sym (n, n) of the right half wing for symmetric motion, delta cp = Q_sym w / V
     (theory.md Eq. T7b.4), at panelaero's k = kappa = w / V (1/m); read-only.
@@ -282,15 +372,50 @@ def symmetric_qjj(planform: Planform, mesh: Mesh, kappa: float) -> np.ndarray:
     version, this module's source): what the matrix depends on, and nothing else
     (stores, structure, elastic axis, density and speed do not enter).
     """
-    path = _cache_file(planform, mesh, kappa)
+    return symmetric_qjjs(planform, mesh, [kappa])[0]
+
+
+#: The memory cache of symmetric_qjjs: (planform, mesh, kappa) -> Q_sym, least recently
+#: used first.
+_MEMORY: OrderedDict[tuple[Planform, Mesh, float], np.ndarray] = OrderedDict()
+_MEMORY_LOCK = threading.Lock()
+
+
+def symmetric_qjjs(planform: Planform, mesh: Mesh, kappas: Sequence[float]
+                   ) -> list[np.ndarray]:
+    """:func:`symmetric_qjj` at each of ``kappas``: those in neither cache are computed
+    together (the kernel of all their k at once, :func:`_doublet_increment`)."""
+    kappas = [float(kappa) for kappa in kappas]
+    found: dict[float, np.ndarray] = {}
+    with _MEMORY_LOCK:
+        for kappa in kappas:
+            q = _MEMORY.get((planform, mesh, kappa))
+            if q is not None:
+                found[kappa] = q
     n = mesh.boxes
-    q = _load(path, n) if path is not None else None
-    if q is None:
-        q = -np.linalg.inv(_symmetric_aic(planform, mesh, kappa))
-        if path is not None:
-            _save(path, q)
-    q.flags.writeable = False
-    return q
+    for kappa in dict.fromkeys(kappas):
+        path = _cache_file(planform, mesh, kappa)
+        if kappa not in found and path is not None:
+            q = _load(path, n)
+            if q is not None:
+                found[kappa] = q
+    missing = [kappa for kappa in dict.fromkeys(kappas) if kappa not in found]
+    if missing:
+        for kappa, q in zip(missing, -np.linalg.inv(_symmetric_aic(planform, mesh, missing)),
+                            strict=True):
+            found[kappa] = q = q.copy()  # its own memory, not the stack's
+            path = _cache_file(planform, mesh, kappa)
+            if path is not None:
+                _save(path, q)
+    with _MEMORY_LOCK:
+        for kappa in kappas:
+            q = found[kappa]
+            q.flags.writeable = False
+            _MEMORY[(planform, mesh, kappa)] = q
+            _MEMORY.move_to_end((planform, mesh, kappa))
+        while len(_MEMORY) > CACHE_ENTRIES:
+            _MEMORY.popitem(last=False)
+    return [found[kappa] for kappa in kappas]
 
 
 def _load(path: Path, n: int) -> np.ndarray | None:
@@ -360,10 +485,11 @@ class _Coupling:
         self.d2 = -u3_j @ basis
         self.left = (u3_l @ basis).T * grid["A"]  # (r, n)
 
-    def qhat(self, kappa: float) -> np.ndarray:
-        """Q_hh (r, r) per unit q at panelaero's k = kappa (1/m), Eq. T7b.3."""
-        q = symmetric_qjj(self.planform, self.mesh, kappa)
-        return self.left @ q @ (self.d1 + 1j * kappa * self.d2)
+    def qhat(self, kappas: Sequence[float]) -> np.ndarray:
+        """Q_hh (len(kappas), r, r) per unit q at panelaero's k = kappa (1/m), Eq. T7b.3."""
+        return np.array([self.left @ q @ (self.d1 + 1j * kappa * self.d2) for kappa, q in
+                         zip(kappas, symmetric_qjjs(self.planform, self.mesh, kappas),
+                             strict=True)])
 
 
 def static_aero(gal: Galerkin) -> tuple[np.ndarray, np.ndarray]:
@@ -452,7 +578,7 @@ class DLMAero:
         self.cos = math.cos(math.radians(case.wing.sweep))
         coupling = _Coupling(gal, basis)
         kappa = np.asarray(K_GRID) * self.cos / self.semichord  # panelaero's k = w / V
-        table = np.array([coupling.qhat(float(x)) for x in kappa])  # (M, r, r)
+        table = coupling.qhat(kappa)  # (M, r, r)
         self.terms = 0.5 * case.flow.density * np.concatenate([table.real, table.imag])
         self._scale = (self.semichord / self.cos) ** 2  # k^2 = w^2 scale / V^2
 
