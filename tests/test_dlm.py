@@ -355,6 +355,32 @@ def test_influence_matrices_cached_per_planform_mesh_mach_and_k(tmp_path, monkey
     assert wingstore.flutter(other, max_speed=400.0) == f
 
 
+def test_lattice_keys_are_what_sets_a_points_tables():
+    """The study's LATTICE_KEYS (Study.work counts the planforms of their values) are the
+    keys that dlm.Planform.of and dlm.Mesh.of read: changing each changes a point's
+    tables, changing any other key of the case does not."""
+    from wingstore.case import set_path
+    from wingstore.study.analyses import LATTICE_KEYS
+
+    base = dlm_dict(wing={"sweep": 10.0}, stores=[{"mass_ratio": 0.3, "position": 0.5}])
+
+    def tables(raw: dict) -> tuple:
+        case = wingstore.load_case(raw)
+        return dlm.Planform.of(case), dlm.Mesh.of(case)
+
+    changed = {"wing.semispan": 5.0, "wing.chord": 1.5, "wing.sweep": -10.0,
+               "aero.panels_chordwise": 3, "aero.panels_spanwise": 7, "flow.mach": 0.3}
+    assert set(changed) == set(LATTICE_KEYS)
+    for key, value in changed.items():
+        assert tables(set_path(base, key, value)) != tables(base), key
+    others = {"wing.elastic_axis": 0.4, "wing.mass_axis": 0.5, "wing.mass": 40.0,
+              "wing.shear_ratio": 100.0, "flow.density": 0.5, "solver.terms": 5,
+              "stores[0].position": 0.2, "stores[0].mass_ratio": 0.7,
+              "aero.strip_theory": "full"}
+    for key, value in others.items():
+        assert tables(set_path(base, key, value)) == tables(base), key
+
+
 def test_numpy_error_settings_survive_panelaero_import():
     before = np.geterr()
     dlm._panelaero()

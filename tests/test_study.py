@@ -411,21 +411,26 @@ def test_point_check_can_be_skipped_for_cluster_job_steps():
 
 
 def test_study_work_is_its_points_times_the_analysis_cost_by_aerodynamic_model():
-    """Study.work, from which the pipeline picks the studies it solves in Snakemake's own
-    process: each point costs its analysis' point_seconds for its aero.unsteady, whether
-    the model is the base's or an axis (Table 1's [strip, dlm])."""
-    cost = ANALYSES["flutter"].point_seconds
+    """Study.work, from which the pipeline orders its jobs and picks the studies it solves
+    in Snakemake's own process: each point costs its analysis' point_seconds for its
+    aero.unsteady, whether the model is the base's or an axis (Table 1's [strip, dlm]),
+    and the doublet-lattice points planform_seconds for each planform of the lattice they
+    span (sweeps, not store positions)."""
+    flutter = ANALYSES["flutter"]
+    cost, table = flutter.point_seconds, flutter.planform_seconds
     sweeps = {"wing.sweep": [-20.0, -10.0, 0.0]}
-    strip = Study.from_config("s", {"analysis": "flutter", "base": goland_dict(),
-                                    "axes": sweeps})
-    assert strip.work == pytest.approx(3 * cost["strip"], rel=1e-12)
+    stores = {"stores[0].position": [0.2, 0.5]}
+    base = goland_dict(stores=[{"mass_ratio": 0.3, "position": 0.5}])
+    strip = Study.from_config("s", {"analysis": "flutter", "base": base,
+                                    "axes": {**sweeps, **stores}})
+    assert strip.work == pytest.approx(6 * cost["strip"], rel=1e-12)
     lattice = Study.from_config("s", {"analysis": "flutter", "base": {
-        **goland_dict(), "aero": {"unsteady": "dlm"}}, "axes": sweeps})
-    assert lattice.work == pytest.approx(3 * cost["dlm"], rel=1e-12)
+        **base, "aero": {"unsteady": "dlm"}}, "axes": {**sweeps, **stores}})
+    assert lattice.work == pytest.approx(6 * cost["dlm"] + 3 * table, rel=1e-12)
     both = Study.from_config("s", {"analysis": "flutter", "base": goland_dict(),
                                    "axes": {**sweeps, "aero.unsteady": ["strip", "dlm"]}})
-    assert both.work == pytest.approx(3 * (cost["strip"] + cost["dlm"]), rel=1e-12)
-    assert cost["dlm"] > 10 * cost["strip"]  # the lattice's tables
+    assert both.work == pytest.approx(3 * (cost["strip"] + cost["dlm"] + table), rel=1e-12)
+    assert table > cost["dlm"] > cost["strip"]  # a table costs more than a point
     models = set(typing.get_args(wingstore.case.Unsteady))  # every aero.unsteady allowed
     assert all(set(a.point_seconds) == models for a in ANALYSES.values())
 

@@ -161,6 +161,12 @@ DIMS: dict[str, tuple[Callable[[Mapping[str, Any]], np.ndarray], dict[str, str]]
 }
 
 
+#: The case keys that set a point's doublet-lattice tables (dlm.Planform.of and
+#: dlm.Mesh.of; tests/test_dlm.py): points that differ only in others share them.
+LATTICE_KEYS = ("wing.semispan", "wing.chord", "wing.sweep", "aero.panels_chordwise",
+                "aero.panels_spanwise", "flow.mach")
+
+
 @dataclass(frozen=True)
 class Analysis:
     """One analysis: options, outputs and ``evaluate(case, options) -> (values, status)``."""
@@ -172,11 +178,14 @@ class Analysis:
     #: Many points at once (the batched solvers), the same answers as ``evaluate`` each.
     evaluate_many: Callable[[Sequence[Case], Mapping[str, Any]],
                             list[tuple[dict[str, Any], str]]] | None = None
-    #: Solve time of one point on one core, s, by ``aero.unsteady``: in a batch, with a
-    #: doublet-lattice point's own tables (no two points sharing a planform); measured,
-    #: docs/scaling.md.  From it Study.work, which decides the studies of one chunk that
-    #: are solved in Snakemake's own process (workflow/rules/solve.smk).
+    #: Solve time of one point on one core, s, by ``aero.unsteady``: in a batch, the
+    #: doublet lattice's tables shared with other points; and of the tables of one
+    #: lattice planform (LATTICE_KEYS) that the doublet-lattice points share; measured,
+    #: docs/scaling.md.  From them Study.work, which orders the jobs and decides the
+    #: studies of one chunk that are solved in Snakemake's own process
+    #: (workflow/rules/solve.smk).
     point_seconds: Mapping[str, float] = field(kw_only=True)
+    planform_seconds: float = field(default=0.0, kw_only=True)
     defaults: dict[str, Any] = field(init=False)
 
     def __post_init__(self) -> None:
@@ -410,7 +419,8 @@ ANALYSES: dict[str, Analysis] = {
          "flutter_speed_parameter": Output((), "1", "flutter speed parameter, w_alpha the "
                                            "uncoupled torsion frequency (docs/theory.md "
                                            "section 10)", "λ_F = V_F/(b ω_α)")},
-        _flutter, _flutter_many, point_seconds={"strip": 0.025, "dlm": 0.9}),
+        _flutter, _flutter_many, point_seconds={"strip": 0.025, "dlm": 0.05},
+        planform_seconds=0.25),
     "vg": Analysis(
         "frequency and damping of the p-k roots against speed (wingstore.vg)",
         {"speeds": Option({"start": 5.0, "stop": 400.0, "num": 80}, "flight speeds, m/s: "
@@ -425,7 +435,7 @@ ANALYSES: dict[str, Analysis] = {
          "speed_parameter": Output(("speed",), "1", "speed parameter, w_alpha the uncoupled "
                                    "torsion frequency (docs/theory.md section 10)",
                                    "λ = V/(b ω_α)")},
-        _vg, _vg_many, point_seconds={"strip": 0.1, "dlm": 1.0}),
+        _vg, _vg_many, point_seconds={"strip": 0.1, "dlm": 0.2}, planform_seconds=0.25),
     "meeting": Analysis(
         "sweep at which flutter meets divergence (wingstore.meeting.meeting)",
         {"divergence": Option("dynamic", "the divergence speed met: 'dynamic' (p = 0) or "
@@ -437,7 +447,7 @@ ANALYSES: dict[str, Analysis] = {
          "meeting_speed": Output((), _MS, "divergence speed at the meeting", "V_F = V_D"),
          "meeting_gap": Output((), "1", "|V_F - V_D| / V_D at the meeting (0: they meet)"),
          **_FLUTTER_OUTPUTS},
-        _meeting, _meeting_many, point_seconds={"strip": 0.4, "dlm": 15.0}),
+        _meeting, _meeting_many, point_seconds={"strip": 0.4, "dlm": 5.0}),
 }
 
 

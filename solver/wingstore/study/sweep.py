@@ -39,7 +39,7 @@ if TYPE_CHECKING:  # imported where datasets are made: checking a config needs n
 
 from .. import __version__
 from ..case import Case, CaseError, did_you_mean, join_path, load_case, put_path, resolve_path
-from .analyses import ANALYSES, DIMS, STATUS, axis_values
+from .analyses import ANALYSES, DIMS, LATTICE_KEYS, STATUS, axis_values
 from .files import cf_attrs
 
 __all__ = ["IN_PROCESS_SECONDS", "MAX_POINTS", "NAME_PATTERN", "Study", "dim_name", "gather",
@@ -230,12 +230,16 @@ class Study:
     @property
     def work(self) -> float:
         """Estimated solve time of every point on one core, s: the analysis'
-        point_seconds by each point's ``aero.unsteady``."""
-        cost = ANALYSES[self.analysis].point_seconds
+        point_seconds by each point's ``aero.unsteady``, and its planform_seconds for each
+        lattice planform of the doublet-lattice points (the values of the axes of
+        LATTICE_KEYS: the points of one planform share its tables)."""
+        analysis = ANALYSES[self.analysis]
         family = next((a for a in self.axes if a.key == "aero.unsteady"), None)
-        if family is None:
-            return self.size * cost[self.base["aero"]["unsteady"]]
-        return self.size / len(family.values) * sum(cost[v] for v in family.values.tolist())
+        models = family.values.tolist() if family else [self.base["aero"]["unsteady"]]
+        planforms = math.prod(len(a.values) for a in self.axes if a.key in LATTICE_KEYS)
+        return sum(self.size / len(models) * analysis.point_seconds[model]
+                   + (planforms * analysis.planform_seconds if model == "dlm" else 0.0)
+                   for model in models)
 
     def case(self, index: int) -> Case:
         """The validated case of point ``index`` (C order over the axes)."""
