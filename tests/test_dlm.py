@@ -355,6 +355,21 @@ def test_influence_matrices_cached_per_planform_mesh_mach_and_k(tmp_path, monkey
     assert wingstore.flutter(other, max_speed=400.0) == f
 
 
+def test_a_lattice_march_stopped_past_divergence_is_the_whole_range_below_it():
+    """flutter_batch's stop_past on the lattice (the meeting's solutions), whose static
+    divergence is the vortex lattice's and whose dynamic one its quasi-steady limit: below
+    the speed reached, the crossings of the whole range to the bit."""
+    cases = [dlm_dict(2, 6, wing={"sweep": sweep}) for sweep in (-50.0, -20.0)]
+    whole = flutter_batch(cases, 600.0)
+    for kind in ("dynamic", "static"):
+        for full, got in zip(whole, flutter_batch(cases, 600.0, kind), strict=True):
+            v_d = (full.divergence_speed_m_s if kind == "dynamic"
+                   else full.static_divergence_speed_m_s)
+            assert v_d is not None and v_d <= got.max_speed_m_s < 600.0
+            assert got.crossings == tuple(c for c in full.crossings
+                                          if c.speed_m_s <= got.max_speed_m_s)
+
+
 def test_lattice_keys_are_what_sets_a_points_tables():
     """The study's LATTICE_KEYS (Study.work counts the planforms of their values) are the
     keys that dlm.Planform.of and dlm.Mesh.of read: changing each changes a point's
