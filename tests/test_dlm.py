@@ -345,7 +345,8 @@ def test_influence_matrices_cached_per_planform_mesh_mach_and_k(tmp_path, monkey
     assert again == f and len(calls) == len(dlm.K_GRID)
     wingstore.divergence(dlm_dict(2, 6, flow={"mach": 0.3}))
     assert calls[-1] == (0.3, 0.0)
-    damaged = sorted(tmp_path.glob("qsym-*.npy"))[0]
+    case = wingstore.load_case(other)  # one of its table's files (not the Mach 0.3 one)
+    damaged = dlm._cache_file(dlm.Planform.of(case), dlm.Mesh.of(case), 0.0)
     damaged.write_bytes(b"not a matrix")  # computed again and replaced
     dlm._MEMORY.clear()
     wingstore.flutter(other, max_speed=400.0)

@@ -229,17 +229,17 @@ def _doublet_increment(grid: dict, mach: float, kappas: Sequence[float]) -> np.n
             decays = [np.exp(-n * LASCHKA_C * w) for n in range(1, len(LASCHKA_A) + 1)]
             steady = -1.0 - xe / big_r  # K_10, Eq. 15: subtracted (the VLM has it)
             geometry.append((xe, r1, big_r, u1, w, decays, steady))
+        e2 = e * e
+        f = 2.0 * e / (y * y - e2)  # Eq. 31a (planar)
+        log = np.log((y - e) ** 2 / (y + e) ** 2)
         chunk = max(1, KERNEL_CHUNK // max(1, x.size))
         live = np.flatnonzero(kappas != 0.0)
         for start in range(0, live.size, chunk):
             sel = live[start : start + chunk]
             kappa = kappas[sel, None, None]
             p1m, p1p, p1s = (_planar_p1(kappa, mach, x, g) for g in geometry)
-            e2 = e * e
             a1 = (p1m - 2.0 * p1s + p1p) / (2.0 * e2)  # Eq. 28
             b1 = (p1p - p1m) / (2.0 * e)  # Eq. 29
-            f = 2.0 * e / (y * y - e2)  # Eq. 31a (planar)
-            log = np.log((y - e) ** 2 / (y + e) ** 2)
             out[sel] = grid["l"] / (8.0 * np.pi) * (  # Eq. 34, with C_1 = P_1s (Eq. 30)
                 (y * y * a1 + y * b1 + p1s) * f + (0.5 * b1 + y * a1) * log + 2.0 * e * a1)
     return out
@@ -392,21 +392,19 @@ def symmetric_qjjs(planform: Planform, mesh: Mesh, kappas: Sequence[float]
             q = _MEMORY.get((planform, mesh, kappa))
             if q is not None:
                 found[kappa] = q
-    n = mesh.boxes
-    for kappa in dict.fromkeys(kappas):
-        path = _cache_file(planform, mesh, kappa)
-        if kappa not in found and path is not None:
-            q = _load(path, n)
-            if q is not None:
-                found[kappa] = q
-    missing = [kappa for kappa in dict.fromkeys(kappas) if kappa not in found]
+    paths = {kappa: _cache_file(planform, mesh, kappa)
+             for kappa in dict.fromkeys(kappas) if kappa not in found}
+    for kappa, path in paths.items():
+        q = _load(path, mesh.boxes) if path is not None else None
+        if q is not None:
+            found[kappa] = q
+    missing = [kappa for kappa in paths if kappa not in found]
     if missing:
         for kappa, q in zip(missing, -np.linalg.inv(_symmetric_aic(planform, mesh, missing)),
                             strict=True):
             found[kappa] = q = q.copy()  # its own memory, not the stack's
-            path = _cache_file(planform, mesh, kappa)
-            if path is not None:
-                _save(path, q)
+            if paths[kappa] is not None:
+                _save(paths[kappa], q)
     with _MEMORY_LOCK:
         for kappa in kappas:
             q = found[kappa]
