@@ -48,6 +48,26 @@ onstart:
               file=sys.stderr)
 
 
+def cancel_rate_limit_timers():
+    """Snakemake 9's job rate limiter (--max-jobs-per-timespan, 100/1s by default) starts a
+    1-s threading.Timer, not a daemon, after every round of jobs it starts, and Python waits
+    for them before it exits: about 1 s at the end of every run with jobs.  The run is over
+    here, so the rounds they would start have nothing left to do."""
+    import threading
+
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
+
+
+onsuccess:
+    cancel_rate_limit_timers()
+
+
+onerror:
+    cancel_rate_limit_timers()
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/solve.smk"
 include: "workflow/rules/report.smk"
