@@ -36,8 +36,11 @@ wildcard_constraints:
 # process (run: blocks, wingstore.study.jobs.run_in_process), which imports xarray,
 # matplotlib and the solvers once for all those jobs instead of once a job (about 1 s each).
 # Snakemake runs run: blocks so beside a cluster executor and with --force-use-threads
-# (workflow/run passes it); without, it starts one more Snakemake for each such job.  Each
-# block imports its job: a run that checks the config, or has nothing to do, needs no xarray.
+# (workflow/run passes it); without, it starts one more Snakemake for each such job.  The
+# solve jobs are forked processes (study.jobs.run_forked); started as the `snakemake` script
+# rather than `python -m snakemake` (workflow/run), Snakemake is imported again in each
+# (0.8 s).  Each block imports its job: a run that checks the config, or has nothing to
+# do, needs no xarray.
 localrules: solve_quick, gather, figure, table1, report, all
 
 

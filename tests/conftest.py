@@ -17,6 +17,8 @@ from wingstore.cases import GOLAND_WING
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = Path(sys.executable).with_name("snakemake")
+#: How workflow/run starts Snakemake (a module, so that forked solve jobs skip its script).
+SNAKEMAKE_MODULE = [sys.executable, "-m", "snakemake"]
 
 #: Lift slope 2 pi: the strip-theory value of the derived divergence (docs/references.md sec. 1).
 TWO_PI = 6.283185307179586
@@ -37,7 +39,7 @@ def goland() -> dict[str, Any]:
 def run_snakemake(where: Path, *args: str) -> subprocess.CompletedProcess:
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
     # the flags workflow/run passes (its locking and messages are tested on their own)
-    return subprocess.run([str(SNAKEMAKE), "-c2", "--quiet", "--force-use-threads",
+    return subprocess.run([*SNAKEMAKE_MODULE, "-c2", "--quiet", "--force-use-threads",
                            "--resources", "in_process=1", "--configfile=config/ci.yaml",
                            "all", *args], cwd=where,
                           env=env, capture_output=True, text=True, timeout=600)

@@ -43,7 +43,10 @@ def run_forked(job: Callable[..., str], *args: Any) -> bool:
     The process is forked from a server process (multiprocessing's forkserver, started by
     the first such job of a run) that has imported the solvers, xarray and netCDF once
     (:mod:`wingstore.study.forked`): a job starts in milliseconds instead of the 1 s of
-    imports of a new Python (docs/scaling.md), and runs on a core of its own.  Killed by a
+    imports of a new Python (docs/scaling.md), and runs on a core of its own.  Before the
+    job, multiprocessing runs the parent's main module again unless it is a package's
+    ``__main__``: Snakemake's ``snakemake`` script costs a job 0.8 s of Snakemake's imports
+    that way, so workflow/run starts ``python -m snakemake``.  Killed by a
     signal (Ctrl-C reaches every job: one process group), a job leaves no part of its
     output under the output's name (files.write_result writes a temporary name, then
     renames), at most that hidden temporary file, as kill -9 would; the next run writes
