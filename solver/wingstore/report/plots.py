@@ -419,9 +419,10 @@ def save(fig: plt.Figure, stem: str | Path, caption: str = "") -> None:
     """PNG and PDF with fixed metadata (no dates, no version strings): reproducible files.
     The caption travels in the files' metadata; the report prints it beside the figure."""
     fig.savefig(f"{stem}.png", dpi=110, metadata={"Software": None, "Description": caption})
-    # the PDF keeps the layout just computed for the PNG: with a layout engine, savefig
-    # draws the whole figure once more to lay it out (a quarter of the figure jobs' time)
-    fig.set_layout_engine("none")
+    # the PDF keeps the layout just computed for the PNG: with any layout engine, even
+    # "none" (a placeholder engine), savefig draws the whole figure once more before
+    # drawing it (to lay it out); None removes the engine (a third of the PDF's time)
+    fig.set_layout_engine(None)
     fig.savefig(f"{stem}.pdf", metadata={"Creator": None, "Producer": None,
                                          "CreationDate": None, "Subject": caption})
     pyplot().close(fig)
