@@ -108,8 +108,9 @@ def test_a_march_stopped_past_divergence_is_the_whole_range_below_it():
     assert min(ended_early.values()) >= 3, ended_early
     with pytest.raises(wingstore.CaseError, match="stop_past"):
         flutter_batch(cases[:2], MAX_SPEED, "dynamc")
-    with pytest.raises(wingstore.CaseError, match="stop_past"):
-        flutter_batch(cases[:2], MAX_SPEED, ["static"])
+    for bad in (["static"], [["static"], None], 5):  # too few; unhashable; not a kind
+        with pytest.raises(wingstore.CaseError, match="stop_past"):
+            flutter_batch(cases[:2], MAX_SPEED, bad)
 
 
 def test_vg_batch_gives_the_single_point_answers():

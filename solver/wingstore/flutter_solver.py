@@ -788,8 +788,9 @@ def flutter_batch(cases: Sequence[Case | dict], max_speed: float | Sequence[floa
         raise CaseError(f"max_speed: {len(tops)} speeds for {len(cases)} cases")
     tops = [_check_speed("max_speed", v) for v in tops]
     kinds = ([stop_past] * len(cases) if stop_past is None or isinstance(stop_past, str)
-             else list(stop_past))
-    if len(kinds) != len(cases) or not set(kinds) <= {None, *get_args(DivergenceKind)}:
+             else list(stop_past) if isinstance(stop_past, Sequence) else [stop_past])
+    if len(kinds) != len(cases) or not all(
+            k is None or (isinstance(k, str) and k in get_args(DivergenceKind)) for k in kinds):
         raise CaseError(f"stop_past = {stop_past!r}: must be one of "
                         f"{', '.join(get_args(DivergenceKind))} or None, for all cases or "
                         f"one per case ({len(cases)})")
