@@ -138,6 +138,23 @@ def test_a_yte_config_is_refused_before_snakemake_reads_it(tmp_path):
     assert not marker.exists()
 
 
+def test_the_wrapper_leaves_a_bad_default_config_to_the_snakefile(tmp_path):
+    """Without --configfile workflow/run reads no config (Snakemake reads none either; the
+    Snakefile reads config/config.yaml safely): a mistake there still ends the run in one
+    line naming the key, and nothing is built."""
+    copy_workflow(tmp_path)
+    path = tmp_path / "config" / "config.yaml"
+    config = yaml.safe_load(path.read_text())
+    config["studies"]["fig02_goland"]["axes"]["wing.sweep"] = [0, 95]
+    path.write_text(yaml.safe_dump(config, sort_keys=False))
+    done = run_wrapper(tmp_path, "all")
+    assert done.returncode != 0
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("wingstore: error: studies.fig02_goland")
+    assert "wing.sweep = 95" in lines[0], lines
+    assert not any((tmp_path / d).exists() for d in ("results", "reports", "logs"))
+
+
 def test_the_wrapper_respects_a_live_snakemake_run(tmp_path):
     """While a snakemake started directly holds the directory's lock, workflow/run says so
     in one line instead of unlocking it; once that run is gone, its stale lock is
