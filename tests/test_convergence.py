@@ -96,3 +96,28 @@ def test_shear_ratio_enters_only_times_thickness_squared():
                                             stores=stores)).flutter_speed_m_s
               for r, t in ((100.0, 0.2), (400.0, 0.1))]
     assert speeds[0] == pytest.approx(speeds[1], rel=1e-10)
+
+
+def test_cases_of_one_basis_share_its_trial_functions_and_nothing_else():
+    """The trial functions depend on n, the root conditions, the store stations and the
+    warping layer only (structure._Basis): cases differing in anything else (store mass
+    and c.g., sweep, stiffness of the same layer, density) share one basis, read-only,
+    and get the matrices a basis of their own gives, to the bit."""
+    from wingstore import structure
+
+    store = {"mass_ratio": 0.5, "position": 0.4, "offset": 0.2, "gyration": 0.1}
+    base = wingstore.load_case(goland_dict(wing={"shear_ratio": 100.0}, stores=[store]))
+    same = base.replace("stores[0].mass_ratio", 0.2).replace("wing.sweep", -30.0)
+    same = same.replace("stores[0].offset", -0.1).replace("flow.density", 0.5)
+    other = [base.replace("stores[0].position", 0.6), base.replace("wing.shear_ratio", 0.0),
+             base.replace("wing.warping", True), base.replace("solver.terms", 6)]
+    first, shared = structure.Galerkin(base), structure.Galerkin(same)
+    assert shared.basis is first.basis
+    assert all(structure.Galerkin(c).basis is not first.basis for c in other)
+    with pytest.raises(ValueError, match="read-only"):
+        shared.at(np.array([0.5]))["h"][0, 0] = 1.0
+    structure._basis.cache_clear()
+    alone = structure.Galerkin(same)
+    assert alone.basis is not first.basis
+    for name in ("stiffness", "mass", "store_weight"):
+        np.testing.assert_array_equal(getattr(alone, name), getattr(shared, name))

@@ -9,6 +9,7 @@ docs/theory.md, sections 2-5.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from dataclasses import dataclass
@@ -125,36 +126,33 @@ def store_kinks(case: Case) -> np.ndarray:
     return np.array(at, dtype=float)
 
 
-def _kink_powers(gal: Galerkin, name: str) -> tuple[int, ...]:
+def _kink_powers(kirchhoff: bool, warping: bool, name: str) -> tuple[int, ...]:
     """Powers p of the kink functions (eta - eta_s)_+^p of a field: from the order m of
     its highest derivative in the strain energy (a jump in the m-th derivative still has
     finite energy) on.  A store's force and moment make the m-th and (m+1)-th derivatives
     jump; with warping restraint the jump spreads over a layer of width sqrt(E Gamma/GJ),
     which two more powers resolve (docs/theory.md section 4)."""
-    w = gal.case.wing
-    if gal.kirchhoff:
-        m = {"h": 2, "theta": 2 if w.warping else 1}[name]
+    if kirchhoff:
+        m = {"h": 2, "theta": 2 if warping else 1}[name]
     else:
-        m = 0 if name == "g" and not w.warping else 1
-    return tuple(range(m, m + (4 if w.warping and name in ("theta", "g") else 2)))
+        m = 0 if name == "g" and not warping else 1
+    return tuple(range(m, m + (4 if warping and name in ("theta", "g") else 2)))
 
 
-def _layer_width(gal: Galerkin) -> float:
+def _layer_width(wing: Wing, plate: EquivalentPlate) -> float:
     """1 / kappa = sqrt(E Gamma / GJ) / l, the width in eta of the warping restraint's root
     boundary layer (0: no warping restraint)."""
-    plate = gal.plate
-    if not (gal.case.wing.warping and plate.warping > 0):
+    if not (wing.warping and plate.warping > 0):
         return 0.0
-    return math.sqrt(plate.warping / plate.torsion) / gal.case.wing.semispan
+    return math.sqrt(plate.warping / plate.torsion) / wing.semispan
 
 
-def _root_layer(gal: Galerkin, name: str, eta: np.ndarray) -> list[np.ndarray]:
-    """With warping restraint: the root boundary layer of Vlasov's torsion, decaying like
-    exp(-kappa eta), kappa = l sqrt(GJ / E Gamma) (docs/theory.md Eq. T3.3), as one more
-    trial function of theta (value and slope 0 at the root) and of g2 (value 0).  The
-    quadrature is graded into the layer (widths 2^k / kappa), so its integrals are exact
-    to rounding."""
-    width = _layer_width(gal)
+def _root_layer(width: float, name: str, eta: np.ndarray) -> list[np.ndarray]:
+    """With warping restraint (a layer ``width`` > 0): the root boundary layer of Vlasov's
+    torsion, decaying like exp(-kappa eta), kappa = l sqrt(GJ / E Gamma) (docs/theory.md
+    Eq. T3.3), as one more trial function of theta (value and slope 0 at the root) and of
+    g2 (value 0).  The quadrature is graded into the layer (widths 2^k / kappa), so its
+    integrals are exact to rounding."""
     if not width or name not in ("theta", "g"):
         return []
     kappa = 1.0 / width
@@ -175,52 +173,42 @@ def _kink(eta: np.ndarray, at: float, p: int) -> np.ndarray:
     return np.stack(d)[:, :, None]
 
 
-class Galerkin:
-    """Extended-Galerkin discretisation of a case: n trial functions per field.
+#: Bases kept (_basis), and the field maps kept per basis (_Basis.maps): cases of one basis
+#: (a study over store masses, sweep, stiffnesses or the flow) share its trial functions.
+BASES_KEPT = 16
+MAPS_KEPT = 8
 
-    The unknown vector holds the modal amplitudes of the independent fields,
-    ``[T, H]`` in the Kirchhoff limit and ``[F, G, T, H]`` otherwise (paper,
-    Eq. 17).  :meth:`at` maps it onto every physical quantity at given span
-    stations, so that stiffness, mass, store and aerodynamic terms are all
-    assembled by the same few lines.
 
-    ``terms`` overrides ``case.solver.terms``.  ``smooth=True`` leaves out the kink
-    functions at the stores: for problems whose solution has no singularity there
-    (divergence, where the stores enter neither matrix).
+class _Basis:
+    """The trial functions of every field, the quadrature and the field maps of one
+    basis: n terms, the root conditions (Kirchhoff or not, warping restraint or not), the
+    store stations and the warping layer's width.  Nothing else of a case enters them, so
+    the cases of one basis share one (_basis); its arrays are read-only."""
 
-    Examples
-    --------
-    >>> from wingstore import goland_case
-    >>> gal = Galerkin(goland_case())
-    >>> gal.size
-    14
-    """
-
-    def __init__(self, case: Case, terms: int | None = None, smooth: bool = False):
-        self.case = case
-        self.n = case.solver.terms if terms is None else terms
-        self.kirchhoff = case.wing.shear_ratio == 0
-        self.plate = equivalent_plate(case.wing)
-        w = case.wing
+    def __init__(self, n: int, kirchhoff: bool, warping: bool, kinks: tuple[float, ...],
+                 layer: float):
+        self.n, self.kirchhoff, self.warping, self.kinks, self.layer = (
+            n, kirchhoff, warping, kinks, layer)
         # Root conditions (13a-e): k = number of vanishing root derivatives.
-        if self.kirchhoff:
+        if kirchhoff:
             # f2(0) = 0 is h'(0) = 0; g2(0) = 0 (warping restraint) is theta'(0) = 0.
-            self.fields = {"theta": 2 if w.warping else 1, "h": 2}
+            self.fields = {"theta": 2 if warping else 1, "h": 2}
         else:
-            self.fields = {"psi": 1, "g": 1 if w.warping else 0, "theta": 1, "h": 1}
-        self.kinks = np.array([]) if smooth else store_kinks(case)
+            self.fields = {"psi": 1, "g": 1 if warping else 0, "theta": 1, "h": 1}
         # composite Gauss rule, split at the stores (exact for the piecewise polynomials)
         # and graded into the warping root layer (whose exponential it must resolve)
-        layer = _layer_width(self)
         graded = layer * 2.0 ** np.arange(0, 60) if layer else np.array([])
-        edges = np.unique(np.concatenate([[0.0, 1.0], self.kinks, graded[graded < 1.0]]))
-        x, wt = gauss_points(self.n + 4)
-        self._quad_eta = np.concatenate([a + (b - a) * x for a, b in itertools.pairwise(edges)])
-        self._quad_w = np.concatenate([(b - a) * wt for a, b in itertools.pairwise(edges)])
-        self._orthonormal = {name: self._orthonormalize(name) for name in self.fields}
-        self.counts = {name: self.n if t is None else t.shape[1]
-                       for name, t in self._orthonormal.items()}
+        edges = np.unique(np.concatenate([[0.0, 1.0], kinks, graded[graded < 1.0]]))
+        x, wt = gauss_points(n + 4)
+        self.quad_eta = _frozen(np.concatenate([a + (b - a) * x
+                                                for a, b in itertools.pairwise(edges)]))
+        self.quad_w = _frozen(np.concatenate([(b - a) * wt
+                                              for a, b in itertools.pairwise(edges)]))
+        self.orthonormal = {name: self._orthonormalize(name) for name in self.fields}
+        self.counts = {name: n if t is None else t.shape[1]
+                       for name, t in self.orthonormal.items()}
         self.size = sum(self.counts.values())
+        self._maps: dict[tuple[float, bytes], dict[str, np.ndarray]] = {}
 
     def block(self, name: str) -> slice:
         """Slice of the unknown vector holding the amplitudes of field ``name``."""
@@ -236,8 +224,9 @@ class Galerkin:
         and the kink functions (eta - eta_s)_+^p of every store station eta_s, with two
         eta-derivatives: (3, len(eta), count)."""
         phi = trial_functions(self.n, self.fields[name], eta)
-        extra = _root_layer(self, name, eta) + [
-            _kink(eta, at, p) for at in self.kinks for p in _kink_powers(self, name)]
+        extra = _root_layer(self.layer, name, eta) + [
+            _kink(eta, at, p) for at in self.kinks
+            for p in _kink_powers(self.kirchhoff, self.warping, name)]
         return np.concatenate([phi, *extra], axis=2) if extra else phi
 
     def _orthonormalize(self, name: str) -> np.ndarray | None:
@@ -245,29 +234,33 @@ class Galerkin:
         H^2 product int (f g + f' g' + f'' g'') deta, directions with less than
         ORTHONORMAL_FLOOR of the largest Gram eigenvalue dropped (a kink close to a
         polynomial).  Without: None (the Legendre basis is well conditioned as it is)."""
-        phi = self._raw_trial(name, self._quad_eta)
+        phi = self._raw_trial(name, self.quad_eta)
         if phi.shape[2] == self.n:
             return None
-        gram = np.einsum("dpi,p,dpj->ij", phi, self._quad_w, phi)
+        gram = np.einsum("dpi,p,dpj->ij", phi, self.quad_w, phi)
         lam, vec = np.linalg.eigh(gram)
         keep = lam > ORTHONORMAL_FLOOR * lam.max()
-        return vec[:, keep] / np.sqrt(lam[keep])
+        return _frozen(vec[:, keep] / np.sqrt(lam[keep]))
 
     def trial(self, name: str, eta: np.ndarray) -> np.ndarray:
         """Field ``name``'s trial functions and two eta-derivatives, (3, len(eta), count)
         (docs/theory.md section 4)."""
         phi = self._raw_trial(name, np.atleast_1d(np.asarray(eta, dtype=float)))
-        t = self._orthonormal[name]
+        t = self.orthonormal[name]
         return phi if t is None else phi @ t
 
-    def at(self, eta: np.ndarray) -> dict[str, np.ndarray]:
-        """Matrices (len(eta), size) mapping the unknowns onto each quantity of QUANTITIES.
-
-        Units: h in m (the amplitudes of h are scaled by l), angles in rad,
-        g2 in rad/m, derivatives with respect to x2 in 1/m.
-        """
+    def maps(self, eta: np.ndarray, semispan: float) -> dict[str, np.ndarray]:
+        """:meth:`Galerkin.at` of a wing of this basis and ``semispan`` (read-only; the
+        last MAPS_KEPT are kept)."""
         eta = np.atleast_1d(np.asarray(eta, dtype=float))
-        lsp = self.case.wing.semispan
+        key = (semispan, eta.tobytes())
+        if key not in self._maps:
+            if len(self._maps) >= MAPS_KEPT:
+                del self._maps[next(iter(self._maps))]
+            self._maps[key] = self._compute_maps(eta, semispan)
+        return self._maps[key]
+
+    def _compute_maps(self, eta: np.ndarray, lsp: float) -> dict[str, np.ndarray]:
         zero = np.zeros((eta.size, self.size))
         out = {q: zero.copy() for q in QUANTITIES}
         for name in self.fields:
@@ -286,12 +279,75 @@ class Galerkin:
                     out["g"][:, sl], out["dg"][:, sl] = slope, curvature
             else:
                 out[name][:, sl], out["d" + name][:, sl] = value, slope
-        return out
+        return {q: _frozen(a) for q, a in out.items()}
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
+@functools.lru_cache(maxsize=BASES_KEPT)
+def _basis(n: int, kirchhoff: bool, warping: bool, kinks: tuple[float, ...],
+           layer: float) -> _Basis:
+    return _Basis(n, kirchhoff, warping, kinks, layer)
+
+
+class Galerkin:
+    """Extended-Galerkin discretisation of a case: n trial functions per field.
+
+    The unknown vector holds the modal amplitudes of the independent fields,
+    ``[T, H]`` in the Kirchhoff limit and ``[F, G, T, H]`` otherwise (paper,
+    Eq. 17).  :meth:`at` maps it onto every physical quantity at given span
+    stations, so that stiffness, mass, store and aerodynamic terms are all
+    assembled by the same few lines.  The trial functions are those of the case's
+    basis (:class:`_Basis`), shared with every case of the same basis.
+
+    ``terms`` overrides ``case.solver.terms``.  ``smooth=True`` leaves out the kink
+    functions at the stores: for problems whose solution has no singularity there
+    (divergence, where the stores enter neither matrix).
+
+    Examples
+    --------
+    >>> from wingstore import goland_case
+    >>> gal = Galerkin(goland_case())
+    >>> gal.size
+    14
+    """
+
+    def __init__(self, case: Case, terms: int | None = None, smooth: bool = False):
+        self.case = case
+        self.n = case.solver.terms if terms is None else terms
+        self.kirchhoff = case.wing.shear_ratio == 0
+        self.plate = equivalent_plate(case.wing)
+        kinks = () if smooth else tuple(store_kinks(case).tolist())
+        self.basis = _basis(self.n, self.kirchhoff, case.wing.warping, kinks,
+                            _layer_width(case.wing, self.plate))
+        self.fields, self.counts, self.size = (self.basis.fields, self.basis.counts,
+                                               self.basis.size)
+
+    def block(self, name: str) -> slice:
+        """Slice of the unknown vector holding the amplitudes of field ``name``."""
+        return self.basis.block(name)
+
+    def trial(self, name: str, eta: np.ndarray) -> np.ndarray:
+        """Field ``name``'s trial functions and two eta-derivatives, (3, len(eta), count)
+        (docs/theory.md section 4)."""
+        return self.basis.trial(name, eta)
+
+    def at(self, eta: np.ndarray) -> dict[str, np.ndarray]:
+        """Matrices (len(eta), size) mapping the unknowns onto each quantity of QUANTITIES
+        (read-only).
+
+        Units: h in m (the amplitudes of h are scaled by l), angles in rad,
+        g2 in rad/m, derivatives with respect to x2 in 1/m.
+        """
+        return self.basis.maps(eta, self.case.wing.semispan)
 
     @cached_property
     def quadrature(self) -> tuple[dict[str, np.ndarray], np.ndarray]:
         """Field maps at the Gauss points and the weights of dx2 (m)."""
-        return self.at(self._quad_eta), self._quad_w * self.case.wing.semispan
+        return self.at(self.basis.quad_eta), self.basis.quad_w * self.case.wing.semispan
 
     def integral(self, pairs: list[tuple[float, str, str]]) -> np.ndarray:
         """Sum over (coefficient, a, b) of the span integral of coefficient * a^T b."""
