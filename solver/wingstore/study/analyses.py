@@ -391,7 +391,7 @@ ANALYSES: dict[str, Analysis] = {
          "heave_shape": Output(("mode", "span"), "1", "mode shape: heave h/b of the elastic "
                                "axis, the larger of max abs(h)/b and max abs(theta) scaled "
                                "to 1", "h/b")},
-        _modes, point_seconds={"strip": 0.0015, "dlm": 0.0015}),
+        _modes, point_seconds={"strip": 0.0025, "dlm": 0.0025}),
     "static": Analysis(
         "static aeroelastic response theta_eff/theta_0 (wingstore.static_response)",
         {"pressure_ratio": Option(0.7, "q_n / (q_n)_div", _pressure_ratio)},
@@ -405,7 +405,7 @@ ANALYSES: dict[str, Analysis] = {
         {"divergence_pressure": Output((), "Pa", "divergence pressure q_n (normal to the "
                                        "reference axis), Eq. 18", "(q_n)_div"),
          "divergence_speed": Output((), _MS, "static divergence speed, Eq. 18", "V_D")},
-        _divergence, point_seconds={"strip": 0.005, "dlm": 0.012}),
+        _divergence, point_seconds={"strip": 0.006, "dlm": 0.012}),
     "flutter": Analysis(
         "p-k flutter and the divergence speeds (wingstore.flutter)",
         {"max_speed": _MAX_SPEED},
