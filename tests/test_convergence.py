@@ -7,6 +7,7 @@ Rayleigh quotient of torsion alone).
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -116,6 +117,13 @@ def test_cases_of_one_basis_share_its_trial_functions_and_nothing_else():
     assert all(structure.Galerkin(c).basis is not first.basis for c in other)
     with pytest.raises(ValueError, match="read-only"):
         shared.at(np.array([0.5]))["h"][0, 0] = 1.0
+    # threads asking one basis for more station sets than it keeps (MAPS_KEPT) at once
+    stations = [np.linspace(0.0, 1.0, 3 + i) for i in range(4 * structure.MAPS_KEPT)]
+    with ThreadPoolExecutor(8) as pool:
+        maps = list(pool.map(lambda eta: shared.at(eta)["theta"].copy(), stations))
+    for eta, got in zip(stations, maps, strict=True):
+        want = first.basis._compute_maps(eta, same.wing.semispan)["theta"]
+        np.testing.assert_array_equal(got, want)
     structure._basis.cache_clear()
     alone = structure.Galerkin(same)
     assert alone.basis is not first.basis

@@ -12,6 +12,7 @@ from __future__ import annotations
 import functools
 import itertools
 import math
+import threading
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -209,6 +210,7 @@ class _Basis:
                        for name, t in self.orthonormal.items()}
         self.size = sum(self.counts.values())
         self._maps: dict[tuple[float, bytes], dict[str, np.ndarray]] = {}
+        self._lock = threading.Lock()  # cases of one basis may be built in several threads
 
     def block(self, name: str) -> slice:
         """Slice of the unknown vector holding the amplitudes of field ``name``."""
@@ -254,11 +256,12 @@ class _Basis:
         last MAPS_KEPT are kept)."""
         eta = np.atleast_1d(np.asarray(eta, dtype=float))
         key = (semispan, eta.tobytes())
-        if key not in self._maps:
-            if len(self._maps) >= MAPS_KEPT:
-                del self._maps[next(iter(self._maps))]
-            self._maps[key] = self._compute_maps(eta, semispan)
-        return self._maps[key]
+        with self._lock:
+            if key not in self._maps:
+                if len(self._maps) >= MAPS_KEPT:
+                    del self._maps[next(iter(self._maps))]
+                self._maps[key] = self._compute_maps(eta, semispan)
+            return self._maps[key]
 
     def _compute_maps(self, eta: np.ndarray, lsp: float) -> dict[str, np.ndarray]:
         zero = np.zeros((eta.size, self.size))
