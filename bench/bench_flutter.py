@@ -13,7 +13,9 @@ root at each march speed and crossing step, the least any Newton iteration needs
 root converges in one iteration at best): the LAPACK time below which the row cannot go
 with this march.
 This is a measurement, not a test: nothing is asserted and the exit status
-is 0.  Run it on an idle machine: the timings are wall-clock.
+is 0.  Run it on an idle machine: the timings are wall-clock.  A row repeats one
+case, so after its first run the case's structural basis comes from the cache
+(``structure._basis``), as it does for the cases of a study that share one.
 
 Rows, all the Goland wing (docs/references.md, section 1)
 with ``solver.terms = 7`` (the solver always tracks every mode the basis
