@@ -4,9 +4,10 @@ Each row is warmed up ``WARMUP`` times, then timed ``--repeat`` times with
 ``time.perf_counter``; the table gives the median and the minimum in
 milliseconds, the target where issue 12 sets one, and beside them the bare
 LAPACK work of the row: during one untimed run every LAPACK call the solver
-makes (the batched bordered solves of the p-k Newton iteration, the
-eigen-solves, SVDs and Cholesky factors of the set-up) is recorded with the
-shapes of its arrays, and the same calls on random arrays of those shapes
+makes (the eigen-solves, SVDs and Cholesky factors of the set-up), and every
+bordered system of the p-k Newton iteration, which the solver's compiled code
+solves (_bordered.c) as LAPACK's zgesv would, is recorded with the shapes of
+its arrays, and the same calls on random arrays of those shapes
 are timed (median of ``--repeat`` replays); ``ratio`` is solver / LAPACK.  ``floor``
 replays only the first bordered solve of each of the solver's Newton solves (one per
 root at each march speed and crossing step, the least any Newton iteration needs, as a
@@ -121,6 +122,9 @@ LAPACK = [(np.linalg, "solve"), (np.linalg, "svd"), (scipy.linalg, "eigh"),
 
 #: The solver's Newton solves (each one root search at given speeds), recorded as markers.
 NEWTON = (flutter_solver._Stack, "solve")
+#: The compiled Newton iteration (_bordered.c): each call's m bordered systems are recorded
+#: as the LAPACK solve of them would be, numpy.linalg.solve of (m, r+1, r+1) and (m, r+1, 3).
+BORDERED = (flutter_solver, "_bordered_step")
 
 
 def record_lapack(work: Callable[[], object]) -> list[tuple[str, list[tuple], dict]]:
@@ -128,12 +132,19 @@ def record_lapack(work: Callable[[], object]) -> list[tuple[str, list[tuple], di
     each array argument], keyword arguments), with ("newton", [], {}) where one of the
     solver's Newton solves starts."""
     calls: list[tuple[str, list[tuple], dict]] = []
-    saved = [(mod, name, getattr(mod, name)) for mod, name in [*LAPACK, NEWTON]]
+    saved = [(mod, name, getattr(mod, name)) for mod, name in [*LAPACK, NEWTON, BORDERED]]
 
     def wrap(owner: Any, name: str, func: Callable) -> Callable:
         def recorded(*args: Any, **kwargs: Any) -> Any:
-            calls.append(("newton", [], {}) if owner is NEWTON[0] else
-                         (name, [(np.shape(a), np.asarray(a).dtype) for a in args], kwargs))
+            if owner is NEWTON[0]:
+                calls.append(("newton", [], {}))
+            elif owner is BORDERED[0]:
+                m, r = np.shape(args[-2])
+                calls.append(("solve", [((m, r + 1, r + 1), np.dtype(complex)),
+                                        ((m, r + 1, 3), np.dtype(complex))], {}))
+            else:
+                calls.append((name, [(np.shape(a), np.asarray(a).dtype) for a in args],
+                              kwargs))
             return func(*args, **kwargs)
         return recorded
 

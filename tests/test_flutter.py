@@ -341,3 +341,67 @@ def test_a_vanished_pair_is_followed_on_the_real_axis():
     ten, eleven = (wingstore.flutter(goland_dict(solver={"terms": n})) for n in (10, 11))
     assert ten.converged
     assert ten.flutter_speed_m_s == pytest.approx(eleven.flutter_speed_m_s, rel=1e-12)
+
+
+@pytest.mark.parametrize(("pieces", "terms"), [(1, 5), (3, 8)])
+def test_the_compiled_newton_step_is_the_bordered_solve(pieces, terms):
+    """_bordered.c against the bordered system of docs/theory.md section 8 assembled in numpy
+    and solved by LAPACK: random models (strip theory's one piece of 5 terms, the lattice's
+    pieces of 8), roots above, below and on the real axis (there w = Im p does not move)."""
+    from wingstore.flutter_solver import _bordered_step
+
+    rng = np.random.default_rng(7)
+    models, r, m = 2, 6, 40
+    a = rng.standard_normal((models * pieces, terms, r, r))
+    w2 = rng.uniform(1.0, 50.0, (models, r))
+    g_s = np.array([0.0, 0.03])
+    model = rng.integers(0, models, m)
+    pick = model * pieces + rng.integers(0, pieces, m)
+    coef = rng.standard_normal((m, 4, terms)) + 1j * rng.standard_normal((m, 4, terms))
+    p = rng.standard_normal(m) + 1j * rng.uniform(1.0, 5.0, m) * rng.choice([-1, 1], m)
+    p[:5] = p[:5].real  # static roots
+    floor = np.full(m, 0.01)
+    w = np.maximum(np.abs(p.imag), floor)
+    x = rng.standard_normal((m, r)) + 1j * rng.standard_normal((m, r))
+    x0h = (x + 0.1 * rng.standard_normal((m, r))).conj()
+    step, slope = _bordered_step(a, pick, model, w2, g_s, coef, p, w, floor, x, x0h)
+
+    g = g_s[model][:, None]
+    q = (p / w)[:, None]
+    ax = np.einsum("mjab,mb->mja", a[pick], x)
+    prod = np.einsum("mcj,mja->mca", coef, ax)
+    diag = (1.0 + g * q) * w2[model]
+    jac = np.zeros((m, r + 1, r + 1), dtype=complex)
+    jac[:, :r, :r] = -np.einsum("mj,mjab->mab", coef[:, 0], a[pick])
+    jac[:, :r, :r] += np.einsum("ma,ab->mab", (p * p)[:, None] + diag, np.eye(r))
+    jac[:, :r, r] = (2.0 * p[:, None] + g / w[:, None] * w2[model]) * x - prod[:, 1]
+    jac[:, r, :r] = x0h
+    rhs = np.zeros((m, r + 1, 3), dtype=complex)
+    rhs[:, :r, 0] = prod[:, 0] - ((p * p)[:, None] + diag) * x
+    rhs[:, r, 0] = 1.0 - np.einsum("ma,ma->m", x0h, x)
+    moving = np.where(np.abs(p.imag) > floor, np.sign(p.imag), 0.0)[:, None]
+    rhs[:, :r, 1] = (-(g * q / w[:, None]) * w2[model] * x - prod[:, 2]) * moving
+    rhs[:, :r, 2] = prod[:, 3]
+    z = np.linalg.solve(jac, rhs)
+    lift = 1.0 + z[:, r, 1].imag
+    want_step = z[:, :, 0] - (z[:, r, 0].imag / lift)[:, None] * z[:, :, 1]
+    want_slope = z[:, :, 2] - (z[:, r, 2].imag / lift)[:, None] * z[:, :, 1]
+    for got, want in ((step, want_step), (slope, want_slope)):
+        scale = np.abs(want).max(axis=1)
+        assert (np.abs(got - want).max(axis=1) <= 1e-11 * scale).all()
+
+
+def test_the_compiled_newton_step_refuses_arrays_of_the_wrong_size():
+    from wingstore import _bordered
+
+    r, m, j = 3, 2, 5
+    ok = [np.zeros((1, j, r, r)), np.zeros(m, np.int64), np.zeros(m, np.int64),
+          np.ones((1, r)), np.zeros(1), np.zeros((m, 4, j), complex), np.ones(m, complex),
+          np.ones(m), np.ones(m), np.ones((m, r), complex), np.ones((m, r), complex),
+          np.zeros((m, r + 1), complex), np.zeros((m, r + 1), complex)]
+    assert _bordered.bordered_step(m, r, j, *ok) == 0
+    short = [*ok[:9], np.ones((m, r - 1), complex), *ok[10:]]
+    with pytest.raises(ValueError, match="argument 13 has 64 bytes, not 96"):
+        _bordered.bordered_step(m, r, j, *short)
+    with pytest.raises(ValueError, match="not C-contiguous"):
+        _bordered.bordered_step(m, r, j, *ok[:9], np.ones((r, m), complex).T, *ok[10:])

@@ -17,6 +17,7 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Literal, get_args
 
 import numpy as np
@@ -71,6 +72,47 @@ QUADRATIC = 1e-4
 #: ... and so does a correction whose successor, estimated by quadratic convergence from
 #: the last two (rel^2 / rel_before), is below NEXT tol.
 NEXT = 1e-2
+
+
+def _compiled():
+    """The compiled Newton iteration, built with the package (pyproject.toml): an import
+    error that says so if it is missing, or older than its source (an edit, a checkout)."""
+    try:
+        from . import _bordered
+    except ImportError as error:
+        raise ImportError(f"wingstore: error: the compiled part of the flutter solver is "
+                          f"not built ({error}); install the package again: make "
+                          ".venv/.installed-stamp, or pip install -e .") from None
+    source = Path(__file__).with_name("_bordered.c")
+    if source.exists() and source.stat().st_mtime > Path(_bordered.__file__).stat().st_mtime:
+        raise ImportError(f"wingstore: error: {_bordered.__file__} is older than {source}; "
+                          "install the package again: make .venv/.installed-stamp, or pip "
+                          "install -e .")
+    return _bordered
+
+
+_bordered = _compiled()
+
+
+def _bordered_step(terms: np.ndarray, pick: np.ndarray, model: np.ndarray, w2: np.ndarray,
+                   g_s: np.ndarray, coef: np.ndarray, p: np.ndarray, w: np.ndarray,
+                   floor: np.ndarray, x: np.ndarray, x0h: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """One Newton iteration of the m roots p (m,) with vectors x (m, r): the step of (x, p)
+    and the tangent d(x, p)/dV, each (m, r + 1) (_bordered.c; docs/theory.md section 8).
+
+    ``terms`` (P S, J, r, r) and ``pick`` (m,): each root's matrices A_j; ``model`` (m,):
+    its row of ``w2`` (P, r) and ``g_s`` (P,); ``coef`` (m, 4, J): the kernel's psi_j and
+    their derivatives; w = max(|Im p|, floor); x0h (m, r): the normalisation's row.  A
+    singular system (an exact zero pivot) gives a NaN step: that root has failed."""
+    m, r = x.shape
+    step = np.empty((m, r + 1), dtype=complex)
+    slope = np.empty((m, r + 1), dtype=complex)
+    _bordered.bordered_step(m, r, coef.shape[2], *(np.ascontiguousarray(a, dtype=t) for a, t in (
+        (terms, float), (np.broadcast_to(pick, (m,)), np.int64), (model, np.int64),
+        (w2, float), (g_s, float), (coef, complex), (p, complex), (w, float),
+        (floor, float), (x, complex), (x0h, complex))), step, slope)
+    return step, slope
 
 
 @dataclass(frozen=True)
@@ -216,16 +258,11 @@ class _Stack:
         r = self.r
         self.kernel = models[0].aero.kernel([m.aero for m in models])
         pieces = np.stack([m.aero.pieces for m in models])  # (P, S, J, r, r)
-        self.s, self.j = s, j = pieces.shape[1:3]
-        self.terms = pieces.reshape(-1, j, r * r)  # (P S, J, r^2): piece i of lane l at l S + i
-        self.terms_t = np.ascontiguousarray(self.terms.transpose(0, 2, 1))  # (P S, r^2, J)
-        if s == 1:  # the first Newton iteration per lane (solve)
-            self.terms_c = self.terms.astype(complex)
-            # [A_0^T ... A_J-1^T] (P, r, J r): x^T times it is (A_j x)^T for every j
-            self.terms_xc = self.terms.reshape(-1, j, r, r).transpose(0, 3, 1, 2).reshape(
-                -1, r, j * r).astype(complex)
+        self.s, j = pieces.shape[1:3]
+        # (P S, J, r, r): piece i of lane l at l S + i
+        self.terms = np.ascontiguousarray(pieces.reshape(-1, j, r, r))
         self.w2 = np.stack([m.w2 for m in models])
-        self.g_s = np.array([m.g_s for m in models])
+        self.g_s = np.array([m.g_s for m in models], dtype=float)
         self.b = np.array([m.b for m in models])
         self.cos = np.array([m.cos for m in models])
         self.omega0 = np.stack([m.omega0 for m in models])
@@ -248,12 +285,11 @@ class _Stack:
         vectors (L, n, r), whether each converged (L, n), and dp/dV, dx/dV.
         """
         L, n = p.shape
-        r, j = self.r, self.j
+        r = self.r
         model = np.repeat(lanes, n)  # per root (slot)
         v = np.repeat(np.asarray(speed, dtype=float), n)
         kappa = self.b[model] / (v * self.cos[model])  # k = kappa w
         floor = K_MIN / kappa
-        g_s = self.g_s[model]
         p = np.array(p, dtype=complex).reshape(L * n)
         x0 = np.asarray(x, dtype=complex).reshape(L * n, r)
         x0 = x0 / np.einsum("mi,mi->m", x0.conj(), x0)[:, None]  # x0^H x0 = 1
@@ -264,63 +300,19 @@ class _Stack:
         done = np.zeros(L * n, dtype=bool)
         last = np.zeros(L * n)  # the last relative correction of p (none yet)
         loose = max(tol, math.sqrt(QUADRATIC * tol))
-        whole = L == len(self.models) and bool(np.all(lanes == np.arange(L)))
         act = np.arange(L * n)
         for it in range(iterations):
-            first = it == 0
+            first = it == 0  # every root: no gathering
             pa, xa = p[act], x[act]
-            va, kap, fl, ga = ((v, kappa, floor, g_s) if first else
-                               (v[act], kappa[act], floor[act], g_s[act]))
-            w2 = self.w2[model[act]]  # (m, r)
-            im = np.abs(pa.imag)
-            w = np.maximum(im, fl)
-            k = kap * w
+            va, kap, fl = (v, kappa, floor) if first else (v[act], kappa[act], floor[act])
+            w = np.maximum(np.abs(pa.imag), fl)
             # T = p^2 I + (1 + g_s p/w) W^2 - sum_j psi_j A_j (Eq. T8.3); coef[:, 0] = psi,
-            # 1, 2, 3: its derivatives in p (at fixed w), w and V, from the family's kernel.
-            coef, piece = self.kernel(model[act], pa, w, va, k)
-            q = pa / w
-            # sum_j coef_j A_j x and the matrix sum_j psi_j A_j: per lane while every root of
-            # every lane is iterated (the first step) on a model of one piece, else per root.
-            # A real matrix times a complex one is a real product on the complex one viewed
-            # as (real, imag) pairs.
-            lane_wise = first and self.s == 1
-            groups = L if lane_wise else act.size
-            per = act.size // groups
-            pick = ((slice(None) if whole else lanes) if lane_wise
-                    else model[act] * self.s + piece)
-            if lane_wise:  # per lane: complex products with the complex copies of A_j
-                ax = (xa.reshape(groups, per, r) @ self.terms_xc[pick]).reshape(
-                    groups, per, j, r)  # x^T A_j^T
-                mat = (-coef[:, 0].reshape(groups, per, j)) @ self.terms_c[pick]
-            else:  # per root: the real A_j times the complex data as pairs
-                xt = np.ascontiguousarray(xa.reshape(groups, per, r).transpose(0, 2, 1))
-                ax = (self.terms[pick].reshape(groups, j * r, r) @ xt.view(float)).view(complex)
-                ax = np.ascontiguousarray(ax.reshape(groups, j, r, per).transpose(0, 3, 1, 2))
-                neg = np.ascontiguousarray(-coef[:, 0].reshape(groups, per, j).transpose(0, 2, 1))
-                mat = (self.terms_t[pick] @ neg.view(float)).view(complex).reshape(
-                    groups, r, r, per).transpose(0, 3, 1, 2)
-            prod = (coef.reshape(groups, per, 4, j) @ ax).reshape(-1, 4, r)  # (m, 4, r)
-            gq = ga * q
-            diag = (1.0 + gq)[:, None] * w2  # (m, r)
-            m = act.size
-            jac = np.empty((m, r + 1, r + 1), dtype=complex)
-            jac[:, :r, :r] = mat.reshape(m, r, r)
-            jac.reshape(m, -1)[:, 0 : r * (r + 2) : r + 2] += (pa * pa)[:, None] + diag
-            jac[:, :r, r] = (2.0 * pa)[:, None] * xa + (ga / w)[:, None] * w2 * xa - prod[:, 1]
-            jac[:, r, :r] = x0ha = x0h[act]
-            jac[:, r, r] = 0.0
-            rhs = np.empty((m, r + 1, 3), dtype=complex)
-            rhs[:, :r, 0] = prod[:, 0] - (pa * pa)[:, None] * xa - diag * xa  # -T x
-            rhs[:, r, 0] = 1.0 - np.einsum("mi,mi->m", x0ha, xa)
-            # d(T x)/d(Im p) through w = Im p (zero while the root is static)
-            moving = (im > fl) * np.sign(pa.imag)
-            rhs[:, :r, 1] = (-(gq / w)[:, None] * w2 * xa - prod[:, 2]) * moving[:, None]
-            rhs[:, r, 1:] = 0.0
-            rhs[:, :r, 2] = prod[:, 3]  # -(dT/dV) x
-            z = np.linalg.solve(jac, rhs)
-            lift = 1.0 + z[:, r, 1].imag
-            step = z[:, :, 0] - (z[:, r, 0].imag / lift)[:, None] * z[:, :, 1]
-            slope = z[:, :, 2] - (z[:, r, 2].imag / lift)[:, None] * z[:, :, 1]
+            # 1, 2, 3: its derivatives in p (at fixed w), w and V, from the family's kernel;
+            # the Newton step and the tangent in V from the bordered system (_bordered.c)
+            coef, piece = self.kernel(model[act], pa, w, va, kap * w)
+            step, slope = _bordered_step(self.terms, model[act] * self.s + piece,
+                                         model[act], self.w2, self.g_s, coef, pa, w, fl,
+                                         xa, x0h[act])
             x[act] = xa + step[:, :r]
             p[act] = pnew = pa + step[:, r]
             dx[act], dp[act] = slope[:, :r], slope[:, r]

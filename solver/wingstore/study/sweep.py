@@ -61,11 +61,11 @@ MAX_POINTS = 1_000_000
 
 
 def _source_digest() -> str:
-    """SHA-256 of the package's source that results depend on: every module but the
-    reporting (figures and the report read results, they do not make them)."""
+    """SHA-256 of the package's source that results depend on: every module, Python or C,
+    but the reporting (figures and the report read results, they do not make them)."""
     root = Path(__file__).resolve().parents[1]
     sha = hashlib.sha256(__version__.encode())
-    for path in sorted(root.rglob("*.py")):
+    for path in sorted([*root.rglob("*.py"), *root.rglob("*.c")]):
         if "report" not in path.relative_to(root).parts:
             sha.update(path.relative_to(root).as_posix().encode() + path.read_bytes())
     return sha.hexdigest()
