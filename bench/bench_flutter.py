@@ -6,8 +6,8 @@ milliseconds, the target where issue 12 sets one, and beside them the bare
 LAPACK work of the row: during one untimed run every LAPACK call the solver
 makes (the eigen-solves, SVDs and Cholesky factors of the set-up), and every
 bordered system of the p-k Newton iteration, which the solver's compiled code
-solves (_bordered.c) as LAPACK's zgesv would, is recorded with the shapes of
-its arrays, and the same calls on random arrays of those shapes
+solves (_pk.c) as LAPACK's zgesv would, is recorded with the shapes of its
+arrays, and the same calls on random arrays of those shapes
 are timed (median of ``--repeat`` replays); ``ratio`` is solver / LAPACK.  ``floor``
 replays only the first bordered solve of each of the solver's Newton solves (one per
 root at each march speed and crossing step, the least any Newton iteration needs, as a
@@ -62,7 +62,7 @@ import scipy.linalg
 from timing import positive_int, time_analysis
 
 import wingstore
-from wingstore import flutter_solver
+from wingstore import compiled, flutter_solver
 from wingstore.cases import GOLAND_WING
 from wingstore.flutter_solver import flutter_batch
 
@@ -122,9 +122,10 @@ LAPACK = [(np.linalg, "solve"), (np.linalg, "svd"), (scipy.linalg, "eigh"),
 
 #: The solver's Newton solves (each one root search at given speeds), recorded as markers.
 NEWTON = (flutter_solver._Stack, "solve")
-#: The compiled Newton iteration (_bordered.c): each call's m bordered systems are recorded
-#: as the LAPACK solve of them would be, numpy.linalg.solve of (m, r+1, r+1) and (m, r+1, 3).
-BORDERED = (flutter_solver, "_bordered_step")
+#: The compiled Newton iteration (_pk.c): the bordered systems of each call are recorded as
+#: the LAPACK solves of them would be, numpy.linalg.solve of (count, r+1, r+1) and (count,
+#: r+1, 3): one of the first iteration's m systems (one a root), one of the rest.
+BORDERED = (compiled, "newton")
 
 
 def record_lapack(work: Callable[[], object]) -> list[tuple[str, list[tuple], dict]]:
@@ -139,9 +140,12 @@ def record_lapack(work: Callable[[], object]) -> list[tuple[str, list[tuple], di
             if owner is NEWTON[0]:
                 calls.append(("newton", [], {}))
             elif owner is BORDERED[0]:
-                m, r = np.shape(args[-2])
-                calls.append(("solve", [((m, r + 1, r + 1), np.dtype(complex)),
-                                        ((m, r + 1, 3), np.dtype(complex))], {}))
+                systems = func(*args, **kwargs)
+                m, r = np.shape(args[-3])  # dx
+                for count in (c for c in (m, systems - m) if c):
+                    calls.append(("solve", [((count, r + 1, r + 1), np.dtype(complex)),
+                                            ((count, r + 1, 3), np.dtype(complex))], {}))
+                return systems
             else:
                 calls.append((name, [(np.shape(a), np.asarray(a).dtype) for a in args],
                               kwargs))

@@ -343,36 +343,46 @@ def test_a_vanished_pair_is_followed_on_the_real_axis():
     assert ten.flutter_speed_m_s == pytest.approx(eleven.flutter_speed_m_s, rel=1e-12)
 
 
-@pytest.mark.parametrize(("pieces", "terms"), [(1, 5), (3, 8)])
-def test_the_compiled_newton_step_is_the_bordered_solve(pieces, terms):
-    """_bordered.c against the bordered system of docs/theory.md section 8 assembled in numpy
-    and solved by LAPACK: random models (strip theory's one piece of 5 terms, the lattice's
+@pytest.mark.parametrize("family", ["strip", "dlm"])
+def test_one_compiled_newton_step_is_the_bordered_solve(family):
+    """One iteration of _pk.c's newton against the bordered system of docs/theory.md
+    section 8 assembled in numpy from the kernel's psi_j and solved by LAPACK: random
+    models (strip theory's one piece of 5 terms, exact and rational C(k); the lattice's
     pieces of 8), roots above, below and on the real axis (there w = Im p does not move)."""
-    from wingstore.flutter_solver import _bordered_step
+    from wingstore import compiled, dlm
+    from wingstore.aero import UnsteadyAero
+    from wingstore.flutter_solver import K_MIN
 
     rng = np.random.default_rng(7)
     models, r, m = 2, 6, 40
-    a = rng.standard_normal((models * pieces, terms, r, r))
+    kern = (UnsteadyAero.kernel([type("A", (), {"kind": k}) for k in ("exact", "rational")])
+            if family == "strip" else dlm.DLMAero.kernel([None] * models))
+    pieces = 1 if family == "strip" else len(dlm.K_GRID)
+    a = rng.standard_normal((models * pieces, kern.terms, r, r))
     w2 = rng.uniform(1.0, 50.0, (models, r))
-    g_s = np.array([0.0, 0.03])
+    g_s, b, cos = np.array([0.0, 0.03]), np.array([0.9, 0.5]), np.array([1.0, 0.8])
     model = rng.integers(0, models, m)
-    pick = model * pieces + rng.integers(0, pieces, m)
-    coef = rng.standard_normal((m, 4, terms)) + 1j * rng.standard_normal((m, 4, terms))
-    p = rng.standard_normal(m) + 1j * rng.uniform(1.0, 5.0, m) * rng.choice([-1, 1], m)
+    v = rng.uniform(5.0, 100.0, m)
+    p = rng.standard_normal(m) + 1j * rng.uniform(1.0, 90.0, m) * rng.choice([-1, 1], m)
     p[:5] = p[:5].real  # static roots
-    floor = np.full(m, 0.01)
-    w = np.maximum(np.abs(p.imag), floor)
     x = rng.standard_normal((m, r)) + 1j * rng.standard_normal((m, r))
     x0h = (x + 0.1 * rng.standard_normal((m, r))).conj()
-    step, slope = _bordered_step(a, pick, model, w2, g_s, coef, p, w, floor, x, x0h)
+    new_p, new_x = p.copy(), x.copy()
+    dp, dx, done = np.zeros(m, complex), np.zeros((m, r), complex), np.zeros(m, np.uint8)
+    compiled.newton(r, pieces, kern.code, kern.flags, kern.params, a, w2, g_s, b, cos, K_MIN,
+                    1e-10, 1e-7, 1e-2, 1, model, v, new_p, new_x, x0h, dp, dx, done)
 
+    kappa = b[model] / (v * cos[model])
+    floor = K_MIN / kappa
+    w = np.maximum(np.abs(p.imag), floor)
+    coef, piece = kern(model, p, w, v, kappa * w)
+    mats = a[model * pieces + piece]
     g = g_s[model][:, None]
     q = (p / w)[:, None]
-    ax = np.einsum("mjab,mb->mja", a[pick], x)
-    prod = np.einsum("mcj,mja->mca", coef, ax)
+    prod = np.einsum("mcj,mjab,mb->mca", coef, mats, x)
     diag = (1.0 + g * q) * w2[model]
     jac = np.zeros((m, r + 1, r + 1), dtype=complex)
-    jac[:, :r, :r] = -np.einsum("mj,mjab->mab", coef[:, 0], a[pick])
+    jac[:, :r, :r] = -np.einsum("mj,mjab->mab", coef[:, 0], mats)
     jac[:, :r, :r] += np.einsum("ma,ab->mab", (p * p)[:, None] + diag, np.eye(r))
     jac[:, :r, r] = (2.0 * p[:, None] + g / w[:, None] * w2[model]) * x - prod[:, 1]
     jac[:, r, :r] = x0h
@@ -384,24 +394,70 @@ def test_the_compiled_newton_step_is_the_bordered_solve(pieces, terms):
     rhs[:, :r, 2] = prod[:, 3]
     z = np.linalg.solve(jac, rhs)
     lift = 1.0 + z[:, r, 1].imag
-    want_step = z[:, :, 0] - (z[:, r, 0].imag / lift)[:, None] * z[:, :, 1]
-    want_slope = z[:, :, 2] - (z[:, r, 2].imag / lift)[:, None] * z[:, :, 1]
-    for got, want in ((step, want_step), (slope, want_slope)):
-        scale = np.abs(want).max(axis=1)
+    step = z[:, :, 0] - (z[:, r, 0].imag / lift)[:, None] * z[:, :, 1]
+    slope = z[:, :, 2] - (z[:, r, 2].imag / lift)[:, None] * z[:, :, 1]
+    got_step = np.column_stack([new_x - x, new_p - p])
+    got_slope = np.column_stack([dx, dp])
+    for got, want, base in ((got_step, step, np.column_stack([x, p])),
+                            (got_slope, slope, np.zeros_like(slope))):
+        scale = np.abs(want).max(axis=1) + np.abs(base).max(axis=1)
         assert (np.abs(got - want).max(axis=1) <= 1e-11 * scale).all()
+    assert done.sum() < m  # one iteration: most roots are far from converged
 
 
-def test_the_compiled_newton_step_refuses_arrays_of_the_wrong_size():
-    from wingstore import _bordered
+def test_the_strip_kernel_is_theodorsen_and_its_derivatives():
+    """Strip theory's compiled psi_j (Eq. T8.3 on Eq. T8.2): at p = i w they are phi_j with
+    C(k) = aero.theodorsen (scipy's Hankel functions), exact and rational; their
+    derivatives in p (at fixed w), w and V are those of psi by central differences."""
+    from wingstore.aero import UnsteadyAero
 
-    r, m, j = 3, 2, 5
-    ok = [np.zeros((1, j, r, r)), np.zeros(m, np.int64), np.zeros(m, np.int64),
-          np.ones((1, r)), np.zeros(1), np.zeros((m, 4, j), complex), np.ones(m, complex),
-          np.ones(m), np.ones(m), np.ones((m, r), complex), np.ones((m, r), complex),
-          np.zeros((m, r + 1), complex), np.zeros((m, r + 1), complex)]
-    assert _bordered.bordered_step(m, r, j, *ok) == 0
-    short = [*ok[:9], np.ones((m, r - 1), complex), *ok[10:]]
-    with pytest.raises(ValueError, match="argument 13 has 64 bytes, not 96"):
-        _bordered.bordered_step(m, r, j, *short)
+    kern = UnsteadyAero.kernel([type("A", (), {"kind": k}) for k in ("exact", "rational")])
+    b_cos = 0.9144
+
+    def psi(lane: int, p: complex, w: float, v: float) -> np.ndarray:
+        return kern(np.array([lane]), np.array([p]), np.array([w]), np.array([v]),
+                    np.array([w * b_cos / v]))[0][0]
+
+    for lane, kind in enumerate(("exact", "rational")):
+        for w, v in ((60.0, 150.0), (41.0, 9.0), (3.0, 250.0)):
+            c = complex(theodorsen(w * b_cos / v, kind))
+            s = 1j * w
+            phi = np.array([s * s, s * v, v * v, c * s * v, c * v * v])
+            np.testing.assert_allclose(psi(lane, s, w, v)[0], phi, rtol=1e-14, atol=1e-12)
+            p = -2.0 + 1j * w
+            coef = psi(lane, p, w, v)
+            for row, step in ((1, (1e-6, 0.0, 0.0)), (2, (0.0, 1e-6 * w, 0.0)),
+                              (3, (0.0, 0.0, 1e-6 * v))):
+                h = max(step)
+                up = psi(lane, p + step[0], w + step[1], v + step[2])[0]
+                down = psi(lane, p - step[0], w - step[1], v - step[2])[0]
+                np.testing.assert_allclose(coef[row], (up - down) / (2 * h), rtol=1e-6,
+                                           atol=1e-7 * np.abs(coef[row]).max())
+
+
+def test_the_compiled_newton_refuses_arrays_of_the_wrong_size():
+    """A wrong size would read or write outside an array: a ValueError naming it."""
+    from wingstore import compiled
+    from wingstore.aero import UnsteadyAero
+
+    kern = UnsteadyAero.kernel([type("A", (), {"kind": "exact"})])
+    r, m = 3, 2
+
+    def args(**change):
+        arrays = {"terms": np.zeros((1, 5, r, r)), "w2": np.ones((1, r)), "g_s": np.zeros(1),
+                  "b": np.ones(1), "cos": np.ones(1), "model": np.zeros(m, np.int64),
+                  "v": np.ones(m), "p": np.ones(m, complex) * 1j,
+                  "x": np.ones((m, r), complex), "x0h": np.ones((m, r), complex),
+                  "dp": np.zeros(m, complex), "dx": np.zeros((m, r), complex),
+                  "done": np.zeros(m, np.uint8)} | change
+        return (r, 1, kern.code, kern.flags, kern.params, *[arrays[k] for k in (
+            "terms", "w2", "g_s", "b", "cos")], 1e-4, 1e-10, 1e-7, 1e-2, 30,
+            *[arrays[k] for k in ("model", "v", "p", "x", "x0h", "dp", "dx", "done")])
+
+    compiled.newton(*args())
+    with pytest.raises(ValueError, match="x has 64 bytes, not 96"):
+        compiled.newton(*args(x=np.ones((m, r - 1), complex)))
+    with pytest.raises(ValueError, match="model 1: not one of the 1"):
+        compiled.newton(*args(model=np.ones(m, np.int64)))
     with pytest.raises(ValueError, match="not C-contiguous"):
-        _bordered.bordered_step(m, r, j, *ok[:9], np.ones((r, m), complex).T, *ok[10:])
+        compiled.newton(*args(x0h=np.ones((r, m), complex).T))

@@ -16,6 +16,7 @@ import numpy as np
 import scipy.special
 
 from .case import Case
+from .compiled import Kernel, kernel
 from .structure import Galerkin
 
 if TYPE_CHECKING:
@@ -268,55 +269,12 @@ class UnsteadyAero:
         return (coef.reshape(-1, 12) @ flat).reshape(-1, r, r)
 
     @staticmethod
-    def kernel(aeros: list[UnsteadyAero]) -> _StripKernel:
-        """The scalars of Eq. T8.3 for a stack of cases (the flutter solver's lanes)."""
-        return _StripKernel(np.array([a.kind == "rational" for a in aeros]))
-
-
-class _StripKernel:
-    """psi_j = Re phi_j + (p / w) Im phi_j of Eq. T8.3 for the five scalars of Eq. T8.2,
-    phi = (-w^2, i w V, V^2, i w V C, V^2 C), and their derivatives in p (at fixed w), w
-    and V, for roots of lanes with each lane's Theodorsen function."""
-
-    def __init__(self, rational: np.ndarray):
-        self.rational = rational
-
-    def _theodorsen(self, lanes: np.ndarray, k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """C(k) and dC/dk by each lane's ``aero.theodorsen``."""
-        rational = self.rational[lanes]
-        if not rational.any():
-            return theodorsen_derivative(k)
-        c, dc = theodorsen_derivative(k, "rational")
-        if not rational.all():
-            exact = ~rational
-            c[exact], dc[exact] = theodorsen_derivative(k[exact])
-        return c, dc
-
-    def __call__(self, lanes: np.ndarray, p: np.ndarray, w: np.ndarray, v: np.ndarray,
-                 k: np.ndarray) -> tuple[np.ndarray, int]:
-        """coef (len(p), 4, 5): psi and its derivatives in p, w and V, at k = w b / V_n;
-        and the piece of :attr:`UnsteadyAero.pieces` (the only one)."""
-        c, dc = self._theodorsen(lanes, k)
-        cr, ci, kr, ki = c.real, c.imag, k * dc.real, k * dc.imag
-        q = p / w
-        vv = v * v
-        coef = np.zeros((p.size, 4, 5), dtype=complex)
-        coef[:, 0, 0] = -w * w
-        coef[:, 0, 1] = p * v
-        coef[:, 0, 2] = vv
-        coef[:, 0, 3] = v * (p * cr - w * ci)
-        coef[:, 0, 4] = vv * (cr + q * ci)
-        coef[:, 1, 1] = v
-        coef[:, 1, 3] = v * cr
-        coef[:, 1, 4] = vv * ci / w
-        coef[:, 2, 0] = -2.0 * w
-        coef[:, 2, 3] = v * (q * kr - ci - ki)
-        coef[:, 2, 4] = vv * (kr + q * (ki - ci)) / w
-        coef[:, 3, 1] = p
-        coef[:, 3, 2] = 2.0 * v
-        coef[:, 3, 3] = p * (cr - kr) - w * (ci - ki)
-        coef[:, 3, 4] = v * (2.0 * cr - kr + q * (2.0 * ci - ki))
-        return coef, 0
+    def kernel(aeros: list[UnsteadyAero]) -> Kernel:
+        """The scalars of Eq. T8.3 for a stack of cases (the flutter solver's lanes):
+        psi_j = Re phi_j + (p / w) Im phi_j for phi = (-w^2, i w V, V^2, i w V C, V^2 C)
+        of Eq. T8.2 and their derivatives, with each case's Theodorsen function
+        (compiled: ``_pk.c``, as :func:`theodorsen_derivative`)."""
+        return kernel("strip", [a.kind == "rational" for a in aeros], np.ravel(_RATIONAL))
 
 
 def aerodynamics(gal: Galerkin, basis: np.ndarray) -> UnsteadyAero | DLMAero:

@@ -35,6 +35,7 @@ import numpy as np
 import scipy.interpolate
 
 from .case import Case
+from .compiled import Kernel, kernel
 from .structure import Galerkin
 
 __all__ = ["CACHE_ENV", "K_GRID", "DLMAero", "Mesh", "Planform", "aerogrid", "lattice",
@@ -606,32 +607,11 @@ class DLMAero:
         return speed**2 * np.einsum("nj,jab->nab", weights, self.terms)
 
     @staticmethod
-    def kernel(aeros: list[DLMAero]) -> _Kernel:
-        return _Kernel()
-
-
-class _Kernel:
-    """psi_j of Eq. T8.3 for the 8 matrices of a piece of Eq. T7b.6 and their derivatives
-    in p (at fixed w), w and V: the scalars of the solver's Newton step (docs/theory.md
-    section 8), and each root's piece.  With q = p / w, dk/dw = k / w and dk/dV = -k / V,
-    for the piece's functions R = I = t^d of k:
-    real rows  psi = V^2 R, (0, V^2 R' k / w, V (2 R - k R'));
-    imaginary rows  psi = q V^2 I, (V^2 I / w, q V^2 (k I' - I) / w, q V (2 I - k I'))."""
-
-    def __call__(self, lanes: np.ndarray, p: np.ndarray, w: np.ndarray, v: np.ndarray,
-                 k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        piece, t = _piece(k)
-        re, dre = _powers(t)
-        im, dim = re, dre
-        q = (p / w)[:, None]
-        vv, kk, ww = (v * v)[:, None], k[:, None], w[:, None]
-        m = re.shape[1]
-        coef = np.zeros((p.size, 4, 2 * m), dtype=complex)
-        coef[:, 0, :m] = vv * re
-        coef[:, 2, :m] = vv * dre * kk / ww
-        coef[:, 3, :m] = v[:, None] * (2.0 * re - kk * dre)
-        coef[:, 0, m:] = q * vv * im
-        coef[:, 1, m:] = vv * im / ww
-        coef[:, 2, m:] = q * vv * (kk * dim - im) / ww
-        coef[:, 3, m:] = q * v[:, None] * (2.0 * im - kk * dim)
-        return coef, piece
+    def kernel(aeros: list[DLMAero]) -> Kernel:
+        """psi_j of Eq. T8.3 for the 8 matrices of a piece of Eq. T7b.6 and their
+        derivatives in p (at fixed w), w and V, and each root's piece (:func:`_piece`),
+        compiled (``_pk.c``).  With q = p / w, dk/dw = k / w and dk/dV = -k / V, for the
+        piece's functions R = I = t^d of k: real rows psi = V^2 R, (0, V^2 R' k / w,
+        V (2 R - k R')); imaginary rows psi = q V^2 I, (V^2 I / w, q V^2 (k I' - I) / w,
+        q V (2 I - k I'))."""
+        return kernel("dlm", np.zeros(len(aeros)), _KNOTS)

@@ -17,12 +17,12 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Literal, get_args
 
 import numpy as np
 import scipy.linalg
 
+from . import compiled
 from .aero import UnsteadyAero, aerodynamics
 from .case import DEFAULT_MAX_SPEED, Case, CaseError, load_case
 from .static import divergence
@@ -72,47 +72,6 @@ QUADRATIC = 1e-4
 #: ... and so does a correction whose successor, estimated by quadratic convergence from
 #: the last two (rel^2 / rel_before), is below NEXT tol.
 NEXT = 1e-2
-
-
-def _compiled():
-    """The compiled Newton iteration, built with the package (pyproject.toml): an import
-    error that says so if it is missing, or older than its source (an edit, a checkout)."""
-    try:
-        from . import _bordered
-    except ImportError as error:
-        raise ImportError(f"wingstore: error: the compiled part of the flutter solver is "
-                          f"not built ({error}); install the package again: make "
-                          ".venv/.installed-stamp, or pip install -e .") from None
-    source = Path(__file__).with_name("_bordered.c")
-    if source.exists() and source.stat().st_mtime > Path(_bordered.__file__).stat().st_mtime:
-        raise ImportError(f"wingstore: error: {_bordered.__file__} is older than {source}; "
-                          "install the package again: make .venv/.installed-stamp, or pip "
-                          "install -e .")
-    return _bordered
-
-
-_bordered = _compiled()
-
-
-def _bordered_step(terms: np.ndarray, pick: np.ndarray, model: np.ndarray, w2: np.ndarray,
-                   g_s: np.ndarray, coef: np.ndarray, p: np.ndarray, w: np.ndarray,
-                   floor: np.ndarray, x: np.ndarray, x0h: np.ndarray
-                   ) -> tuple[np.ndarray, np.ndarray]:
-    """One Newton iteration of the m roots p (m,) with vectors x (m, r): the step of (x, p)
-    and the tangent d(x, p)/dV, each (m, r + 1) (_bordered.c; docs/theory.md section 8).
-
-    ``terms`` (P S, J, r, r) and ``pick`` (m,): each root's matrices A_j; ``model`` (m,):
-    its row of ``w2`` (P, r) and ``g_s`` (P,); ``coef`` (m, 4, J): the kernel's psi_j and
-    their derivatives; w = max(|Im p|, floor); x0h (m, r): the normalisation's row.  A
-    singular system (an exact zero pivot) gives a NaN step: that root has failed."""
-    m, r = x.shape
-    step = np.empty((m, r + 1), dtype=complex)
-    slope = np.empty((m, r + 1), dtype=complex)
-    _bordered.bordered_step(m, r, coef.shape[2], *(np.ascontiguousarray(a, dtype=t) for a, t in (
-        (terms, float), (np.broadcast_to(pick, (m,)), np.int64), (model, np.int64),
-        (w2, float), (g_s, float), (coef, complex), (p, complex), (w, float),
-        (floor, float), (x, complex), (x0h, complex))), step, slope)
-    return step, slope
 
 
 @dataclass(frozen=True)
@@ -286,45 +245,20 @@ class _Stack:
         """
         L, n = p.shape
         r = self.r
-        model = np.repeat(lanes, n)  # per root (slot)
-        v = np.repeat(np.asarray(speed, dtype=float), n)
-        kappa = self.b[model] / (v * self.cos[model])  # k = kappa w
-        floor = K_MIN / kappa
         p = np.array(p, dtype=complex).reshape(L * n)
         x0 = np.asarray(x, dtype=complex).reshape(L * n, r)
-        x0 = x0 / np.einsum("mi,mi->m", x0.conj(), x0)[:, None]  # x0^H x0 = 1
-        x = x0.copy()
-        x0h = x0.conj()
+        x = x0 / np.einsum("mi,mi->m", x0.conj(), x0)[:, None]  # x0^H x0 = 1
         dp = np.zeros_like(p)
         dx = np.zeros_like(x)
-        done = np.zeros(L * n, dtype=bool)
-        last = np.zeros(L * n)  # the last relative correction of p (none yet)
-        loose = max(tol, math.sqrt(QUADRATIC * tol))
-        act = np.arange(L * n)
-        for it in range(iterations):
-            first = it == 0  # every root: no gathering
-            pa, xa = p[act], x[act]
-            va, kap, fl = (v, kappa, floor) if first else (v[act], kappa[act], floor[act])
-            w = np.maximum(np.abs(pa.imag), fl)
-            # T = p^2 I + (1 + g_s p/w) W^2 - sum_j psi_j A_j (Eq. T8.3); coef[:, 0] = psi,
-            # 1, 2, 3: its derivatives in p (at fixed w), w and V, from the family's kernel;
-            # the Newton step and the tangent in V from the bordered system (_bordered.c)
-            coef, piece = self.kernel(model[act], pa, w, va, kap * w)
-            step, slope = _bordered_step(self.terms, model[act] * self.s + piece,
-                                         model[act], self.w2, self.g_s, coef, pa, w, fl,
-                                         xa, x0h[act])
-            x[act] = xa + step[:, :r]
-            p[act] = pnew = pa + step[:, r]
-            dx[act], dp[act] = slope[:, :r], slope[:, r]
-            rel = np.abs(step[:, r]) / np.maximum(np.abs(pnew), fl)
-            # converged: this correction is small, or the next one, estimated from the last
-            # two by quadratic convergence (rel^2 / last), is far below tol
-            small = (rel <= loose) | (rel * rel * rel <= NEXT * tol * last[act] ** 2)
-            done[act[small]] = True
-            last[act] = rel
-            act = act[~small & np.isfinite(rel)]  # (a root that overflowed has failed)
-            if not act.size:
-                break
+        done = np.zeros(L * n, dtype=np.uint8)
+        kern = self.kernel
+        compiled.newton(r, self.s, kern.code, kern.flags, kern.params, self.terms, self.w2,
+                        self.g_s, self.b, self.cos, K_MIN, tol,
+                        max(tol, math.sqrt(QUADRATIC * tol)), NEXT, iterations,
+                        np.repeat(np.asarray(lanes, dtype=np.int64), n),
+                        np.repeat(np.asarray(speed, dtype=float), n), p, x, x.conj(), dp, dx,
+                        done)
+        done = done.astype(bool)
         # D and E are real, so conj(p) is a root with vector conj(x): the same physical root.
         # Keep every root on the upper half-plane so that two trackers on one root are seen.
         lower = p.imag < 0
