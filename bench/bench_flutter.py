@@ -62,7 +62,7 @@ import scipy.linalg
 from timing import positive_int, time_analysis
 
 import wingstore
-from wingstore import compiled, flutter_solver
+from wingstore import compiled
 from wingstore.cases import GOLAND_WING
 from wingstore.flutter_solver import flutter_batch
 
@@ -120,36 +120,38 @@ LAPACK = [(np.linalg, "solve"), (np.linalg, "svd"), (scipy.linalg, "eigh"),
           (scipy.linalg, "solve_triangular")]
 
 
-#: The solver's Newton solves (each one root search at given speeds), recorded as markers.
-NEWTON = (flutter_solver._Stack, "solve")
-#: The compiled Newton iteration (_pk.c): the bordered systems of each call are recorded as
-#: the LAPACK solves of them would be, numpy.linalg.solve of (count, r+1, r+1) and (count,
-#: r+1, 3): one of the first iteration's m systems (one a root), one of the rest.
-BORDERED = (compiled, "newton")
+#: The compiled p-k solver (_pk.c): its march and its refinement's solves.  The bordered
+#: systems of each call are recorded as the LAPACK solves of them would be,
+#: numpy.linalg.solve of (count, r+1, r+1) and (count, r+1, 3), after a ("newton", [], {})
+#: marker: one of the root searches' first iterations (one system a root search), one of
+#: the rest.
+COMPILED = [(compiled, "solve"), (compiled, "march")]
 
 
 def record_lapack(work: Callable[[], object]) -> list[tuple[str, list[tuple], dict]]:
     """Run ``work`` once and return every LAPACK call it made: (name, [(shape, dtype) of
-    each array argument], keyword arguments), with ("newton", [], {}) where one of the
-    solver's Newton solves starts."""
+    each array argument], keyword arguments), and each call of the compiled solver as a
+    ("newton", [], {}) marker and the LAPACK solves of its bordered systems."""
     calls: list[tuple[str, list[tuple], dict]] = []
-    saved = [(mod, name, getattr(mod, name)) for mod, name in [*LAPACK, NEWTON, BORDERED]]
+    saved = [(mod, name, getattr(mod, name)) for mod, name in [*LAPACK, *COMPILED]]
 
     def wrap(owner: Any, name: str, func: Callable) -> Callable:
         def recorded(*args: Any, **kwargs: Any) -> Any:
-            if owner is NEWTON[0]:
-                calls.append(("newton", [], {}))
-            elif owner is BORDERED[0]:
-                systems = func(*args, **kwargs)
-                m, r = np.shape(args[-3])  # dx
-                for count in (c for c in (m, systems - m) if c):
-                    calls.append(("solve", [((count, r + 1, r + 1), np.dtype(complex)),
-                                            ((count, r + 1, 3), np.dtype(complex))], {}))
-                return systems
-            else:
+            if owner is not compiled:
                 calls.append((name, [(np.shape(a), np.asarray(a).dtype) for a in args],
                               kwargs))
-            return func(*args, **kwargs)
+                return func(*args, **kwargs)
+            result = func(*args, **kwargs)
+            r = args[0][0]  # the stack's basis size
+            if name == "solve":
+                systems, searches = result, len(args[1])
+            else:
+                _, systems, searches = result
+            calls.append(("newton", [], {}))
+            for count in (c for c in (searches, systems - searches) if c):
+                calls.append(("solve", [((count, r + 1, r + 1), np.dtype(complex)),
+                                        ((count, r + 1, 3), np.dtype(complex))], {}))
+            return result
         return recorded
 
     try:
@@ -164,7 +166,7 @@ def record_lapack(work: Callable[[], object]) -> list[tuple[str, list[tuple], di
 
 def floor_calls(calls: list[tuple[str, list[tuple], dict]]
                 ) -> list[tuple[str, list[tuple], dict]]:
-    """The first bordered solve of each Newton solve: one LAPACK solve per root at each
+    """The first bordered solve of each root search: one LAPACK solve per root at each
     speed, which no Newton iteration can do with less (it converges in one at best)."""
     return [calls[i + 1] for i, (name, _, _) in enumerate(calls[:-1])
             if name == "newton" and calls[i + 1][0] == "solve"]

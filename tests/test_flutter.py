@@ -232,11 +232,11 @@ def test_max_speed_is_checked():
 def test_hump_between_two_stable_samples_is_detected():
     """The step control's parabola test: g = 0.1 - (V - 1.5)^2 sampled at V = 0, 1, 2 is
     negative at every sample but positive at its vertex V = 1.5; shifted down it is not."""
-    from wingstore.flutter_solver import _hidden_crossing
+    from wingstore.compiled import hidden
 
-    for shift, hidden in ((0.0, True), (-0.2, False)):
-        g = [np.array([0.1 + shift - (v - 1.5) ** 2]) for v in (0.0, 1.0, 2.0)]
-        assert _hidden_crossing([0.0, 1.0], g[:2], 2.0, g[2]) is hidden
+    for shift, want in ((0.0, True), (-0.2, False)):
+        g = [0.1 + shift - (v - 1.5) ** 2 for v in (0.0, 1.0, 2.0)]
+        assert hidden(0.0, 1.0, 2.0, *g) is want
 
 
 @pytest.mark.parametrize(("sections", "low", "high"), [
@@ -301,7 +301,7 @@ def test_a_crossing_is_refined_from_its_own_march_points(monkeypatch):
     assert len(seen) >= 2
     for bracket in seen:
         (_, lower, _, _), (_, upper, _, _) = bracket.ends
-        assert solver._mac(lower, upper) >= 0.9, (bracket.root, bracket.lo, bracket.hi)
+        assert abs(np.vdot(lower, upper)) ** 2 >= 0.9, (bracket.root, bracket.lo, bracket.hi)
 
 
 def test_a_vanished_pair_is_followed_on_the_real_axis():
@@ -343,12 +343,24 @@ def test_a_vanished_pair_is_followed_on_the_real_axis():
     assert ten.flutter_speed_m_s == pytest.approx(eleven.flutter_speed_m_s, rel=1e-12)
 
 
+def _stack_args(kern, terms, w2, g_s, b, cos, pieces):
+    """A stack of models as _pk.c reads it (flutter_solver._Stack.args)."""
+    from wingstore import flutter_solver as fs
+
+    constants = np.array([fs.K_MIN, fs.QUADRATIC, fs.NEXT, fs.ON_AXIS, fs.STATIC_ROOT,
+                          fs.TIGHT_DAMPING_RATIO, fs.K_QUASI_STATIC, fs.FIRST_STEP,
+                          fs.MAX_MARCH_POINTS])
+    return (terms.shape[-1], pieces, kern.code, kern.flags, kern.params, terms, w2, g_s, b,
+            cos, np.sqrt(w2), constants)
+
+
 @pytest.mark.parametrize("family", ["strip", "dlm"])
 def test_one_compiled_newton_step_is_the_bordered_solve(family):
-    """One iteration of _pk.c's newton against the bordered system of docs/theory.md
+    """One Newton iteration of _pk.c's solve against the bordered system of docs/theory.md
     section 8 assembled in numpy from the kernel's psi_j and solved by LAPACK: random
     models (strip theory's one piece of 5 terms, exact and rational C(k); the lattice's
-    pieces of 8), roots above, below and on the real axis (there w = Im p does not move)."""
+    pieces of 8), roots above, below and on the real axis (there w = Im p does not move);
+    then, as the solver does, roots below the axis conjugated and vectors made unit."""
     from wingstore import compiled, dlm
     from wingstore.aero import UnsteadyAero
     from wingstore.flutter_solver import K_MIN
@@ -365,13 +377,14 @@ def test_one_compiled_newton_step_is_the_bordered_solve(family):
     v = rng.uniform(5.0, 100.0, m)
     p = rng.standard_normal(m) + 1j * rng.uniform(1.0, 90.0, m) * rng.choice([-1, 1], m)
     p[:5] = p[:5].real  # static roots
-    x = rng.standard_normal((m, r)) + 1j * rng.standard_normal((m, r))
-    x0h = (x + 0.1 * rng.standard_normal((m, r))).conj()
-    new_p, new_x = p.copy(), x.copy()
+    guess = rng.standard_normal((m, r)) + 1j * rng.standard_normal((m, r))
+    new_p, new_x = p.copy(), guess.copy()
     dp, dx, done = np.zeros(m, complex), np.zeros((m, r), complex), np.zeros(m, np.uint8)
-    compiled.newton(r, pieces, kern.code, kern.flags, kern.params, a, w2, g_s, b, cos, K_MIN,
-                    1e-10, 1e-7, 1e-2, 1, model, v, new_p, new_x, x0h, dp, dx, done)
+    compiled.solve(_stack_args(kern, a, w2, g_s, b, cos, pieces), model, v, new_p, new_x, dp,
+                   dx, done, 1e-10, 1)
 
+    x = guess / (np.abs(guess) ** 2).sum(axis=1)[:, None]  # x0 = x / |x|^2, x0^H x = 1
+    x0h = x.conj()
     kappa = b[model] / (v * cos[model])
     floor = K_MIN / kappa
     w = np.maximum(np.abs(p.imag), floor)
@@ -396,12 +409,17 @@ def test_one_compiled_newton_step_is_the_bordered_solve(family):
     lift = 1.0 + z[:, r, 1].imag
     step = z[:, :, 0] - (z[:, r, 0].imag / lift)[:, None] * z[:, :, 1]
     slope = z[:, :, 2] - (z[:, r, 2].imag / lift)[:, None] * z[:, :, 1]
-    got_step = np.column_stack([new_x - x, new_p - p])
-    got_slope = np.column_stack([dx, dp])
-    for got, want, base in ((got_step, step, np.column_stack([x, p])),
-                            (got_slope, slope, np.zeros_like(slope))):
-        scale = np.abs(want).max(axis=1) + np.abs(base).max(axis=1)
-        assert (np.abs(got - want).max(axis=1) <= 1e-11 * scale).all()
+    want_p, want_x = p + step[:, r], x + step[:, :r]
+    want_dp, want_dx = slope[:, r], slope[:, :r]
+    lower = want_p.imag < 0
+    assert 5 < lower.sum() < m - 5
+    for z in (want_p, want_x, want_dp, want_dx):
+        z[lower] = z[lower].conj()
+    size = np.linalg.norm(want_x, axis=1)[:, None]
+    for got, want in ((new_p, want_p), (new_x, want_x / size), (dp, want_dp),
+                      (dx, want_dx / size)):
+        scale = np.abs(want).reshape(m, -1).max(axis=1)
+        assert (np.abs(got - want).reshape(m, -1).max(axis=1) <= 1e-11 * scale).all()
     assert done.sum() < m  # one iteration: most roots are far from converged
 
 
@@ -435,29 +453,28 @@ def test_the_strip_kernel_is_theodorsen_and_its_derivatives():
                                            atol=1e-7 * np.abs(coef[row]).max())
 
 
-def test_the_compiled_newton_refuses_arrays_of_the_wrong_size():
+def test_the_compiled_solver_refuses_arrays_of_the_wrong_size():
     """A wrong size would read or write outside an array: a ValueError naming it."""
     from wingstore import compiled
     from wingstore.aero import UnsteadyAero
 
     kern = UnsteadyAero.kernel([type("A", (), {"kind": "exact"})])
     r, m = 3, 2
+    stack = _stack_args(kern, np.zeros((1, 5, r, r)), np.ones((1, r)), np.zeros(1),
+                        np.ones(1), np.ones(1), 1)
 
     def args(**change):
-        arrays = {"terms": np.zeros((1, 5, r, r)), "w2": np.ones((1, r)), "g_s": np.zeros(1),
-                  "b": np.ones(1), "cos": np.ones(1), "model": np.zeros(m, np.int64),
-                  "v": np.ones(m), "p": np.ones(m, complex) * 1j,
-                  "x": np.ones((m, r), complex), "x0h": np.ones((m, r), complex),
-                  "dp": np.zeros(m, complex), "dx": np.zeros((m, r), complex),
-                  "done": np.zeros(m, np.uint8)} | change
-        return (r, 1, kern.code, kern.flags, kern.params, *[arrays[k] for k in (
-            "terms", "w2", "g_s", "b", "cos")], 1e-4, 1e-10, 1e-7, 1e-2, 30,
-            *[arrays[k] for k in ("model", "v", "p", "x", "x0h", "dp", "dx", "done")])
+        arrays = {"model": np.zeros(m, np.int64), "v": np.ones(m), "p": np.ones(m, complex) * 1j,
+                  "x": np.ones((m, r), complex), "dp": np.zeros(m, complex),
+                  "dx": np.zeros((m, r), complex), "done": np.zeros(m, np.uint8)} | change
+        return (stack, *arrays.values(), 1e-10, 30)
 
-    compiled.newton(*args())
+    assert compiled.solve(*args()) > 0
     with pytest.raises(ValueError, match="x has 64 bytes, not 96"):
-        compiled.newton(*args(x=np.ones((m, r - 1), complex)))
+        compiled.solve(*args(x=np.ones((m, r - 1), complex)))
     with pytest.raises(ValueError, match="model 1: not one of the 1"):
-        compiled.newton(*args(model=np.ones(m, np.int64)))
+        compiled.solve(*args(model=np.ones(m, np.int64)))
     with pytest.raises(ValueError, match="not C-contiguous"):
-        compiled.newton(*args(x0h=np.ones((r, m), complex).T))
+        compiled.solve(*args(v=np.ones((m, 2))[:, 0]))
+    with pytest.raises(ValueError, match="w2 has 16 bytes, not 24"):
+        compiled.solve((*stack[:6], np.ones((1, r - 1)), *stack[7:]), *args()[1:])

@@ -283,66 +283,331 @@ static int bordered(const work_t *ws, int64_t r, int64_t nj, const double *a,
     return 1;
 }
 
-/* ------------------------------------------------------------------ the iteration
- * Newton's method for each of m roots (flutter_solver._Stack.solve): root e of model
- * model[e] at speed v[e] from p[e], x[e] (x0h[e] = its normalisation's row), to a last
- * correction below tol relative, or below loose (sqrt(QUADRATIC tol)), or with the next
- * one, estimated by quadratic convergence from the last two (rel^3 / last^2), below
- * next tol; at most `iterations`.  A root whose correction is not finite has failed.
- * p, x become the last iterates, dp, dx the tangent there, done[e] whether it converged.
- * Returns the number of bordered systems solved, or -1 if out of memory. */
+/* ------------------------------------------------------------------ one root
+ * Newton's method for one root (flutter_solver._Stack.solve), root of model `lane` at speed
+ * v from the guess p, x: x is scaled so that x0^H x = 1 with x0 the scaled guess; the
+ * iteration ends when the last correction of p is below tol relative, or below loose
+ * (sqrt(QUADRATIC tol)), or when the next one, estimated by quadratic convergence from the
+ * last two (rel^3 / last^2), is below NEXT tol; at most `iterations`; a root whose
+ * correction is not finite has failed.  Then, as D and E are real, a root below the real
+ * axis is replaced by its conjugate (the same physical root: every root on the upper
+ * half-plane, so that two trackers on one root are seen), a root within ON_AXIS |p| of the
+ * axis is put on it (and its tangent made real), and x, dx are scaled to |x| = 1.  p, x
+ * become the root and its vector, dp, dx its tangent in V; returns whether it converged
+ * and adds the bordered systems solved to *systems. */
+enum { K_MIN, QUADRATIC, NEXT, ON_AXIS, STATIC_ROOT, TIGHT_DAMPING_RATIO, K_QUASI_STATIC,
+       FIRST_STEP, MAX_MARCH_POINTS, CONSTANTS };
+
 typedef struct {
-    int64_t r, nj, pieces;
-    const kernel_t *kern;
-    const double *terms, *w2, *g_s, *b, *cos;
-    double k_min, tol, loose, next;
-    int64_t iterations;
+    int64_t r, nj, pieces, models;
+    kernel_t kern;
+    const double *terms, *w2, *g_s, *b, *cos, *omega0, *c;  /* c: the constants above */
 } stack_t;
 
-static int64_t newton(const stack_t *st, int64_t m, const int64_t *model, const double *v,
-                  cplx *p_all, cplx *x_all, const cplx *x0h_all, cplx *dp, cplx *dx_all,
-                  uint8_t *done) {
-    const int64_t r = st->r, nj = st->nj, n = r + 1;
+typedef struct {
     work_t ws;
-    if (!work_init(&ws, r, nj)) return -1;
-    cplx *buf = malloc(sizeof(cplx) * (size_t)(2 * n + 4 * nj));
-    if (!buf) {
-        free(ws.jr);
-        return -1;
+    cplx *step, *slope, *coef, *x0h;
+} root_work_t;
+
+static void root_work_free(root_work_t *rw) {
+    free(rw->ws.jr);
+    free(rw->step);
+}
+
+static int root_work_init(root_work_t *rw, int64_t r, int64_t nj) {
+    rw->step = malloc(sizeof(cplx) * (size_t)(2 * (r + 1) + 4 * nj + r));
+    if (!work_init(&rw->ws, r, nj) || !rw->step) {
+        root_work_free(rw);
+        return 0;
     }
-    cplx *step = buf, *slope = buf + n, *coef = buf + 2 * n;
-    int64_t systems = 0;
-    for (int64_t e = 0; e < m; e++) {
-        const int64_t lane = model[e];
-        const double kappa = st->b[lane] / (v[e] * st->cos[lane]);  /* k = kappa w */
-        const double floor = st->k_min / kappa;
-        cplx p = p_all[e], *x = x_all + e * r, *dx = dx_all + e * r;
-        double last = 0.0;  /* the last relative correction of p (none yet) */
-        done[e] = 0;
-        for (int64_t it = 0; it < st->iterations; it++) {
-            systems++;
-            const double w = fmax(fabs(cimag(p)), floor);
-            const int64_t piece = psi(st->kern, lane, p, w, v[e], kappa * w, coef);
-            const double *a = st->terms + (lane * st->pieces + piece) * nj * r * r;
-            if (!bordered(&ws, r, nj, a, st->w2 + lane * r, st->g_s[lane], coef, p, w, floor,
-                          x, x0h_all + e * r, step, slope))
-                for (int64_t i = 0; i < n; i++) step[i] = slope[i] = NAN;
-            for (int64_t i = 0; i < r; i++) x[i] += step[i], dx[i] = slope[i];
-            p += step[r];
-            dp[e] = slope[r];
-            const double rel = cabs(step[r]) / fmax(cabs(p), floor);
-            if (rel <= st->loose || rel * rel * rel <= st->next * st->tol * last * last) {
-                done[e] = 1;
-                break;
-            }
-            last = rel;
-            if (!isfinite(rel)) break;
+    rw->slope = rw->step + r + 1, rw->coef = rw->slope + r + 1, rw->x0h = rw->coef + 4 * nj;
+    return 1;
+}
+
+static double norm2(const cplx *x, int64_t r) {
+    double s = 0.0;
+    for (int64_t i = 0; i < r; i++) s += creal(x[i]) * creal(x[i]) + cimag(x[i]) * cimag(x[i]);
+    return s;
+}
+
+static int solve_root(const stack_t *st, root_work_t *rw, int64_t lane, double v, double tol,
+                      int64_t iterations, cplx *p_io, cplx *x, cplx *dp_out, cplx *dx,
+                      int64_t *systems) {
+    const int64_t r = st->r, nj = st->nj, n = r + 1;
+    const double *c = st->c;
+    const double kappa = st->b[lane] / (v * st->cos[lane]);  /* k = kappa w */
+    const double floor = c[K_MIN] / kappa, loose = fmax(tol, sqrt(c[QUADRATIC] * tol));
+    const double scale = norm2(x, r);
+    for (int64_t i = 0; i < r; i++) x[i] /= scale, rw->x0h[i] = conj(x[i]), dx[i] = 0.0;
+    cplx p = *p_io, dp = 0.0;
+    double last = 0.0;  /* the last relative correction of p (none yet) */
+    int done = 0;
+    for (int64_t it = 0; it < iterations; it++) {
+        ++*systems;
+        const double w = fmax(fabs(cimag(p)), floor);
+        const int64_t piece = psi(&st->kern, lane, p, w, v, kappa * w, rw->coef);
+        const double *a = st->terms + (lane * st->pieces + piece) * nj * r * r;
+        if (!bordered(&rw->ws, r, nj, a, st->w2 + lane * r, st->g_s[lane], rw->coef, p, w,
+                      floor, x, rw->x0h, rw->step, rw->slope))
+            for (int64_t i = 0; i < n; i++) rw->step[i] = rw->slope[i] = NAN;
+        for (int64_t i = 0; i < r; i++) x[i] += rw->step[i], dx[i] = rw->slope[i];
+        p += rw->step[r];
+        dp = rw->slope[r];
+        const double rel = cabs(rw->step[r]) / fmax(cabs(p), floor);
+        if (rel <= loose || rel * rel * rel <= c[NEXT] * tol * last * last) {
+            done = 1;
+            break;
         }
-        p_all[e] = p;
+        last = rel;
+        if (!isfinite(rel)) break;
     }
-    free(buf);
-    free(ws.jr);
-    return systems;
+    if (cimag(p) < 0) {
+        p = conj(p), dp = conj(dp);
+        for (int64_t i = 0; i < r; i++) x[i] = conj(x[i]), dx[i] = conj(dx[i]);
+    }
+    if (fabs(cimag(p)) <= c[ON_AXIS] * cabs(p)) p = creal(p), dp = creal(dp);
+    const double size = sqrt(norm2(x, r));
+    for (int64_t i = 0; i < r; i++) x[i] /= size, dx[i] /= size;
+    *p_io = p, *dp_out = dp;
+    return done;
+}
+
+/* ------------------------------------------------------------------ the march
+ * flutter_solver._march for one lane (a case's speed march; the lanes are independent):
+ * every root followed from its start (p, vector) through the speeds `stops` (ascending),
+ * ending at the first march point at or past `until`.  Each step predicts the roots from
+ * the last two march points (cubic Hermite in speed with the solver's tangents; a root on
+ * the real axis along its tangent) and corrects them with Newton.  The step is halved
+ * whenever a steering root (oscillatory, k > K_QUASI_STATIC, damped less than
+ * TIGHT_DAMPING_RATIO) fails to converge, its vector changes much (MAC < 0.9), it jumps
+ * onto the real axis, two roots land on each other (a new coincidence), or a parabola
+ * through the last three dampings hides a sign change inside the step; at the smallest
+ * step (or after MAX_MARCH_POINTS) a step is accepted anyway and the lane is no longer
+ * `controlled`.  A root that failed and did not steer starts once more on the other side
+ * of the real axis.  Every sign change of an oscillatory root's damping g = 2 Re p / |p|
+ * is a bracket; the roots at the march point nearest `divergence` and, if `stop_p`, at
+ * each stop are kept.  Sizes: r roots, S stops. */
+typedef struct {
+    double *data;
+    int64_t count, capacity, width;
+} brackets_t;
+
+static int bracket_add(brackets_t *out, int64_t lane, int64_t root, int onset, double lo,
+                       double hi, int64_t r, cplx p0, const cplx *x0, cplx d0,
+                       const cplx *dx0, cplx p1, const cplx *x1, cplx d1, const cplx *dx1) {
+    if (out->count == out->capacity) {
+        const int64_t grown = out->capacity ? 2 * out->capacity : 16;
+        double *data = realloc(out->data, sizeof(double) * (size_t)(grown * out->width));
+        if (!data) return 0;
+        out->data = data, out->capacity = grown;
+    }
+    double *row = out->data + out->count++ * out->width;
+    row[0] = (double)lane, row[1] = (double)root, row[2] = onset, row[3] = lo, row[4] = hi;
+    cplx *z = (cplx *)(row + 5);  /* then (p, x (r), dp/dV, dx/dV (r)) at lo and at hi */
+    const cplx *end[2][4] = {{&p0, x0, &d0, dx0}, {&p1, x1, &d1, dx1}};
+    for (int e = 0; e < 2; e++) {
+        *z++ = *end[e][0];
+        for (int64_t i = 0; i < r; i++) *z++ = end[e][1][i];
+        *z++ = *end[e][2];
+        for (int64_t i = 0; i < r; i++) *z++ = end[e][3][i];
+    }
+    return 1;
+}
+
+static double sign(double x) { return (x > 0) - (x < 0); }
+
+static double damping(cplx p) { return 2.0 * creal(p) / cabs(p); }
+
+static int steers(const stack_t *st, int64_t lane, cplx p, double v) {
+    return -creal(p) < st->c[TIGHT_DAMPING_RATIO] * cabs(p) &&
+           fabs(cimag(p)) * st->b[lane] > st->c[K_QUASI_STATIC] * v * st->cos[lane];
+}
+
+static double mac(const cplx *a, const cplx *b, int64_t r) {
+    cplx s = 0.0;
+    for (int64_t i = 0; i < r; i++) s += mul(conj(a[i]), b[i]);
+    const double m = cabs(s);
+    return m * m;
+}
+
+/* flutter_solver's _coincident: does another root sit on root i (|p_i - p_j| <= 1e-6 |p_i|,
+ * MAC > 0.99)?  Unless the two are one conjugate pair (both left the real axis in this
+ * step, or are twins already): then twin[i]. */
+static void coincident(const cplx *p, const cplx *vec, const uint8_t *left,
+                       const uint8_t *twin_in, int64_t r, uint8_t *coin, uint8_t *twin) {
+    for (int64_t i = 0; i < r; i++) {
+        coin[i] = twin[i] = 0;
+        for (int64_t j = 0; j < r; j++) {
+            if (j == i || !(cabs(p[i] - p[j]) <= 1e-6 * cabs(p[i])) ||
+                !(mac(vec + i * r, vec + j * r, r) > 0.99))
+                continue;
+            if ((left[i] && left[j]) || (twin_in[i] && twin_in[j]))
+                twin[i] = 1;
+            else
+                coin[i] = 1;
+        }
+    }
+}
+
+/* flutter_solver's _hidden_crossings: a parabola through the last three dampings crosses
+ * zero between the last two speeds while both ends have the same sign (a hump). */
+static int hidden(double x0, double x1, double x2, double y0, double y1, double y2) {
+    const double d1 = (y2 - y1) / (x2 - x1);
+    double a2 = (d1 - (y1 - y0) / (x1 - x0)) / (x2 - x0);
+    if (a2 == 0.0) return 0;
+    const double vertex = 0.5 * (x1 + x2) - d1 / (2.0 * a2);
+    const double peak = y1 + d1 * (vertex - x1) + a2 * (vertex - x1) * (vertex - x2);
+    return vertex > x1 && vertex < x2 && sign(y1) == sign(y2) && sign(peak) != sign(y2);
+}
+
+typedef struct {  /* one lane's state at a march point, per root */
+    cplx *p, *d, *vec, *dvec;
+    double *g;
+    uint8_t *sign_neg, *osc, *twin, *coin, *steer;
+} point_t;
+
+static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cplx *start_p,
+                      const cplx *start_vec, const double *stops, int64_t nstops,
+                      double until, double divergence, cplx *near, cplx *stop_p,
+                      uint8_t *stop_ok, brackets_t *out, double *reached, int64_t *systems,
+                      int64_t *root_solves) {
+    const int64_t r = st->r;
+    const double *c = st->c, *omega0 = st->omega0 + lane * r;
+    const double tol = 1e-10;
+    const int64_t iterations = 30;
+    /* the last march point (cur), the one before (prev: p, d, g only) and the trial (new) */
+    const size_t cz = (size_t)(6 * r + 4 * r * r), dz = (size_t)(4 * r), bz = (size_t)(12 * r);
+    cplx *zb = calloc(cz, sizeof(cplx));
+    double *db = calloc(dz, sizeof(double));
+    uint8_t *bb = calloc(bz, 1);
+    if (!zb || !db || !bb) {
+        free(zb), free(db), free(bb);
+        return 0;
+    }
+    point_t cur = {zb, zb + r, zb + 2 * r, zb + 2 * r + r * r, db, bb, bb + r, bb + 2 * r,
+                   bb + 3 * r, bb + 4 * r};
+    point_t nw = {zb + 2 * r + 2 * r * r, zb + 3 * r + 2 * r * r, zb + 4 * r + 2 * r * r,
+                  zb + 4 * r + 3 * r * r, db + r, bb + 5 * r, bb + 6 * r, bb + 7 * r,
+                  bb + 8 * r, bb + 9 * r};
+    cplx *p_prev = zb + 4 * r + 4 * r * r, *d_prev = p_prev + r;
+    double *g_prev = db + 2 * r, *sign_cur = db + 3 * r;
+    uint8_t *conv = bb + 10 * r, *left = bb + 11 * r;
+    int status = 1;
+    for (int64_t j = 0; j < r; j++) {
+        cur.p[j] = p_prev[j] = start_p[j];
+        for (int64_t i = 0; i < r; i++) cur.vec[j * r + i] = start_vec[j * r + i];
+        sign_cur[j] = -1.0;  /* at V = 0+ the air damps every structural mode */
+        cur.osc[j] = fabs(cimag(cur.p[j])) > c[STATIC_ROOT] * omega0[j];
+        cur.steer[j] = steers(st, lane, cur.p[j], 0.0);
+        left[j] = 0;
+    }
+    coincident(cur.p, cur.vec, left, cur.twin, r, cur.coin, nw.twin);  /* no twins yet */
+    double v_cur = 0.0, v_prev = 0.0, best = fabs(divergence);
+    if (near)
+        for (int64_t j = 0; j < r; j++) near[j] = cur.p[j];
+    int64_t points = 1, at = 0;
+    const double min_step = 1e-6 * fmax(stops[nstops - 1], 1.0);
+    double step = fmin(stops[0], c[FIRST_STEP] * stops[nstops - 1]);
+    int retry = 0, controlled = 1;
+    while (at < nstops && v_cur < until) {
+        const double stop = stops[at], v0 = v_cur;
+        const double trial = retry ? step : fmin(2.0 * step, stop - v0);
+        step = trial;
+        /* the last stretch to a stop within roundoff of the step goes to the stop itself */
+        const double v = trial >= (1.0 - 1e-9) * (stop - v0) ? stop : v0 + trial;
+        const double u = v - v0, span = points >= 2 ? v0 - v_prev : 1.0;
+        int ok = 1;
+        for (int64_t j = 0; j < r; j++) {
+            const cplx pc = cur.p[j], dc = cur.d[j];
+            const cplx secant = (pc - p_prev[j]) / span;
+            const cplx cubic = (dc + d_prev[j] - 2.0 * secant) / (span * span);
+            const cplx quad = points >= 3 ? (2.0 * dc + d_prev[j] - 3.0 * secant) / span
+                                          : (p_prev[j] - pc + dc * span) / (span * span);
+            /* cubic Hermite in speed through the last two points (quadratic from V = 0); a
+             * root on the real axis (static) along its tangent, as a pair that split on the
+             * real axis lies on a branch point */
+            const int real = !cur.osc[j] && points >= 2;
+            const cplx guess = real ? pc + u * dc
+                               : points >= 2 ? pc + u * (dc + u * (quad + (points >= 3 ? u * cubic
+                                                                                      : 0.0)))
+                                             : pc;
+            cplx *x = nw.vec + j * r;
+            for (int64_t i = 0; i < r; i++) x[i] = cur.vec[j * r + i] + u * cur.dvec[j * r + i];
+            nw.p[j] = guess;
+            ++*root_solves;
+            conv[j] = solve_root(st, rw, lane, v, tol, iterations, &nw.p[j], x, &nw.d[j],
+                                 nw.dvec + j * r, systems);
+            /* Near the real axis a p-k root can cross it in a step where Newton cannot
+             * follow (docs/theory.md section 8): a root that failed and did not steer
+             * starts once more on the other side of the axis, off it by as much as it was
+             * predicted to move, or on it. */
+            if (!conv[j] && !cur.steer[j] && points >= 2) {
+                const double shift = cabs(guess - pc) + c[STATIC_ROOT] * omega0[j];
+                cplx again = real ? guess + I * shift : creal(guess), dp;
+                cplx xa[r], dxa[r];
+                for (int64_t i = 0; i < r; i++) xa[i] = cur.vec[j * r + i] + u * cur.dvec[j * r + i];
+                ++*root_solves;
+                if (solve_root(st, rw, lane, v, tol, iterations, &again, xa, &dp, dxa,
+                               systems)) {
+                    nw.p[j] = again, nw.d[j] = dp, conv[j] = 1;
+                    for (int64_t i = 0; i < r; i++) x[i] = xa[i], nw.dvec[j * r + i] = dxa[i];
+                }
+            }
+            nw.g[j] = damping(nw.p[j]);
+            nw.steer[j] = steers(st, lane, nw.p[j], v);
+            nw.osc[j] = fabs(cimag(nw.p[j])) > c[STATIC_ROOT] * omega0[j];
+            left[j] = !cur.osc[j] && nw.osc[j];
+        }
+        coincident(nw.p, nw.vec, left, cur.twin, r, nw.coin, nw.twin);
+        for (int64_t j = 0; j < r; j++) {
+            const int tight = nw.steer[j];
+            const int same = mac(cur.vec + j * r, nw.vec + j * r, r) >= 0.9;
+            /* a steering root must not jump onto the real axis within a step */
+            const int lost = cur.steer[j] && !tight && !same;
+            if ((tight && (!conv[j] || !same || (nw.coin[j] && !cur.coin[j]))) || lost) ok = 0;
+        }
+        if (ok && points >= 3)
+            for (int64_t j = 0; j < r && ok; j++)
+                if (hidden(v_prev, v0, v, g_prev[j], cur.g[j], nw.g[j])) ok = 0;
+        const int accept = ok || trial <= min_step || points >= c[MAX_MARCH_POINTS];
+        if (!accept) {
+            retry = 1;
+            step = trial / 2.0;
+            continue;
+        }
+        retry = 0;
+        if (!ok) controlled = 0;  /* accepted without meeting the step control */
+        for (int64_t j = 0; j < r; j++) {
+            const double sg = sign(nw.g[j]);
+            if (sg * sign_cur[j] < 0 && nw.osc[j] && cur.osc[j] &&
+                !bracket_add(out, lane, j, nw.g[j] > 0, v_cur, v, r, cur.p[j],
+                             cur.vec + j * r, cur.d[j], cur.dvec + j * r, nw.p[j],
+                             nw.vec + j * r, nw.d[j], nw.dvec + j * r)) {
+                status = 0;
+                goto end;
+            }
+            sign_cur[j] = sg;
+        }
+        if (near && fabs(v - divergence) < best) {
+            best = fabs(v - divergence);
+            for (int64_t j = 0; j < r; j++) near[j] = nw.p[j];
+        }
+        const int hit = v >= stop;
+        if (hit && stop_p)
+            for (int64_t j = 0; j < r; j++)
+                stop_p[at * r + j] = nw.p[j], stop_ok[at * r + j] = conv[j] && !nw.coin[j];
+        v_prev = v_cur, v_cur = v;
+        for (int64_t j = 0; j < r; j++) p_prev[j] = cur.p[j], d_prev[j] = cur.d[j];
+        for (int64_t j = 0; j < r; j++) g_prev[j] = cur.g[j];
+        point_t swap = cur;  /* the trial becomes the last point; twins carry over */
+        cur = nw, nw = swap;
+        points++;
+        at += hit;
+    }
+end:
+    *reached = v_cur;
+    free(zb), free(db), free(bb);
+    return status ? (controlled ? 1 : 2) : 0;
 }
 
 /* ------------------------------------------------------------------ Python's side */
@@ -411,62 +676,184 @@ done:
     return out;
 }
 
-/* newton(r, pieces, family, flags, params, terms, w2, g_s, b, cos, k_min, tol, loose, next,
- * iterations, model, v, p, x, x0h, dp, dx, done): flutter_solver._Stack.solve's iteration,
- * returning the number of bordered systems solved; the arrays C-contiguous (float64, int64, complex128, uint8 as in stack_t and newton),
- * their sizes checked, as a wrong one would read or write outside them. */
-static PyObject *py_newton(PyObject *self, PyObject *args) {
-    (void)self;
-    Py_ssize_t r, pieces, iterations;
+/* The stack of models, a tuple (r, pieces, family, flags, params, terms, w2, g_s, b, cos,
+ * omega0, constants): flutter_solver._Stack.args.  Its buffers go to b[0..8]. */
+static int stack_parse(PyObject *args, stack_t *st, Py_buffer *b) {
+    Py_ssize_t r, pieces;
     int family;
-    double k_min, tol, loose, next;
-    Py_buffer b[15];
-    if (!PyArg_ParseTuple(args, "nniy*y*y*y*y*y*y*ddddny*y*w*w*y*w*w*w*", &r, &pieces,
-                          &family, &b[0], &b[1], &b[2], &b[3], &b[4], &b[5], &b[6], &k_min,
-                          &tol, &loose, &next, &iterations, &b[7], &b[8], &b[9], &b[10],
-                          &b[11], &b[12], &b[13], &b[14]))
-        return NULL;
-    PyObject *out = NULL;
-    kernel_t kern;
-    const int64_t nj = terms_of(family);
-    const Py_ssize_t d = sizeof(double), z = sizeof(cplx), i8 = sizeof(int64_t);
-    const Py_ssize_t m = b[7].len / i8, models = b[5].len / d;
-    if (!kernel_args(family, &b[0], &b[1], &kern) ||
-        !sized(&b[2], models * pieces * nj * r * r * d, 0, "terms") ||
-        !sized(&b[3], models * r * d, 0, "w2") || !sized(&b[4], models * d, 0, "g_s") ||
-        !sized(&b[6], models * d, 0, "cos") ||
-        (family == STRIP && !sized(&b[0], models, 0, "flags")) ||
-        !sized(&b[8], m * d, 0, "v") || !sized(&b[9], m * z, 0, "p") ||
-        !sized(&b[10], m * r * z, 0, "x") || !sized(&b[11], m * r * z, 0, "x0h") ||
-        !sized(&b[12], m * z, 0, "dp") || !sized(&b[13], m * r * z, 0, "dx") ||
-        !sized(&b[14], m, 0, "done"))
-        goto done;
-    const int64_t *model = b[7].buf;
+    if (!PyArg_ParseTuple(args, "nniy*y*y*y*y*y*y*y*y*;stack", &r, &pieces, &family, &b[0],
+                          &b[1], &b[2], &b[3], &b[4], &b[5], &b[6], &b[7], &b[8]))
+        return 0;
+    const Py_ssize_t d = sizeof(double), models = b[5].len / d;
+    st->r = r, st->pieces = pieces, st->models = models, st->nj = terms_of(family);
+    if (kernel_args(family, &b[0], &b[1], &st->kern) &&
+        sized(&b[2], models * pieces * st->nj * r * r * d, 0, "terms") &&
+        sized(&b[3], models * r * d, 0, "w2") && sized(&b[4], models * d, 0, "g_s") &&
+        sized(&b[6], models * d, 0, "cos") && sized(&b[7], models * r * d, 0, "omega0") &&
+        sized(&b[8], CONSTANTS * d, 0, "constants") &&
+        (family != STRIP || sized(&b[0], models, 0, "flags"))) {
+        st->terms = b[2].buf, st->w2 = b[3].buf, st->g_s = b[4].buf, st->b = b[5].buf;
+        st->cos = b[6].buf, st->omega0 = b[7].buf, st->c = b[8].buf;
+        return 1;
+    }
+    for (int i = 0; i < 9; i++) PyBuffer_Release(&b[i]);
+    return 0;
+}
+
+static int lanes_valid(const int64_t *model, Py_ssize_t m, Py_ssize_t models) {
     for (Py_ssize_t e = 0; e < m; e++)
         if (model[e] < 0 || model[e] >= models) {
             PyErr_Format(PyExc_ValueError, "model %lld: not one of the %zd", (long long)model[e],
                          models);
-            goto done;
+            return 0;
         }
-    const stack_t st = {r, nj, pieces, &kern, b[2].buf, b[3].buf, b[4].buf, b[5].buf,
-                        b[6].buf, k_min, tol, loose, next, iterations};
-    int64_t status;
-    Py_BEGIN_ALLOW_THREADS
-    status = newton(&st, m, model, b[8].buf, b[9].buf, b[10].buf, b[11].buf, b[12].buf,
-                    b[13].buf, b[14].buf);
-    Py_END_ALLOW_THREADS
-    if (status < 0)
-        PyErr_NoMemory();
-    else
-        out = PyLong_FromLongLong(status);
-done:
-    for (int i = 0; i < 15; i++) PyBuffer_Release(&b[i]);
+    return 1;
+}
+
+/* solve(stack, model, v, p, x, dp, dx, done, tol, iterations): solve_root for each of m
+ * roots (model (m,) int64, v (m,), p (m,) and x (m, r) complex: the guesses, replaced by
+ * the roots; dp, dx their tangents; done (m,) uint8); the number of bordered systems. */
+static PyObject *py_solve(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *stack;
+    Py_buffer sb[9], b[7];
+    double tol;
+    Py_ssize_t iterations;
+    if (!PyArg_ParseTuple(args, "O!y*y*w*w*w*w*w*dn", &PyTuple_Type, &stack, &b[0], &b[1],
+                          &b[2], &b[3], &b[4], &b[5], &b[6], &tol, &iterations))
+        return NULL;
+    PyObject *out = NULL;
+    stack_t st;
+    if (!stack_parse(stack, &st, sb)) {
+        for (int i = 0; i < 7; i++) PyBuffer_Release(&b[i]);
+        return NULL;
+    }
+    const Py_ssize_t d = sizeof(double), z = sizeof(cplx), m = b[0].len / sizeof(int64_t);
+    const int64_t r = st.r;
+    root_work_t rw;
+    if (sized(&b[1], m * d, 0, "v") && sized(&b[2], m * z, 0, "p") &&
+        sized(&b[3], m * r * z, 0, "x") && sized(&b[4], m * z, 0, "dp") &&
+        sized(&b[5], m * r * z, 0, "dx") && sized(&b[6], m, 0, "done") &&
+        lanes_valid(b[0].buf, m, st.models)) {
+        if (!root_work_init(&rw, r, st.nj)) {
+            PyErr_NoMemory();
+        } else {
+            int64_t systems = 0;
+            const int64_t *model = b[0].buf;
+            const double *v = b[1].buf;
+            cplx *p = b[2].buf, *x = b[3].buf, *dp = b[4].buf, *dx = b[5].buf;
+            uint8_t *done = b[6].buf;
+            Py_BEGIN_ALLOW_THREADS
+            for (Py_ssize_t e = 0; e < m; e++)
+                done[e] = solve_root(&st, &rw, model[e], v[e], tol, iterations, p + e,
+                                     x + e * r, dp + e, dx + e * r, &systems);
+            Py_END_ALLOW_THREADS
+            root_work_free(&rw);
+            out = PyLong_FromLongLong(systems);
+        }
+    }
+    for (int i = 0; i < 9; i++) PyBuffer_Release(&sb[i]);
+    for (int i = 0; i < 7; i++) PyBuffer_Release(&b[i]);
     return out;
 }
 
+/* march(stack, start_p, start_vec, stops, until, divergence, near, stop_p, stop_ok,
+ * controlled, reached): march_lane for each of the L models of the stack: start_p (L, r),
+ * start_vec (L, r, r) complex, stops (L, S), until (L,), divergence (L,); near (L, r)
+ * complex, or None; stop_p (L, S, r) complex and stop_ok (L, S, r) uint8, or both None;
+ * controlled (L,) uint8, reached (L,).  Returns (brackets, systems, root solves): the
+ * brackets as bytes of rows of doubles (lane, root, onset, lo, hi, then at lo and at hi p,
+ * x (r), dp, dx (r) as complex pairs). */
+static PyObject *py_march(PyObject *self, PyObject *args) {
+    (void)self;
+    PyObject *stack, *opt[3];
+    Py_buffer sb[9], b[10];
+    int have[10] = {1, 1, 1, 1, 1, 0, 0, 0, 1, 1};
+    if (!PyArg_ParseTuple(args, "O!y*y*y*y*y*OOOw*w*", &PyTuple_Type, &stack, &b[0], &b[1],
+                          &b[2], &b[3], &b[4], &opt[0], &opt[1], &opt[2], &b[8], &b[9]))
+        return NULL;
+    PyObject *out = NULL;
+    int failed = 0;
+    for (int i = 0; i < 3; i++)
+        if (opt[i] != Py_None) {
+            if (PyObject_GetBuffer(opt[i], &b[5 + i], PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) < 0) {
+                failed = 1;
+                break;
+            }
+            have[5 + i] = 1;
+        }
+    stack_t st;
+    if (failed || !stack_parse(stack, &st, sb)) {
+        for (int i = 0; i < 10; i++)
+            if (have[i]) PyBuffer_Release(&b[i]);
+        return NULL;
+    }
+    const Py_ssize_t d = sizeof(double), z = sizeof(cplx), lanes = st.models, r = st.r;
+    const Py_ssize_t nstops = lanes ? b[2].len / (lanes * d) : 0;
+    brackets_t br = {NULL, 0, 0, 5 + 2 * 2 * (2 + 2 * r)};
+    if (sized(&b[0], lanes * r * z, 0, "start_p") &&
+        sized(&b[1], lanes * r * r * z, 0, "start_vec") &&
+        sized(&b[2], lanes * nstops * d, 0, "stops") && nstops > 0 &&
+        sized(&b[3], lanes * d, 0, "until") && sized(&b[4], lanes * d, 0, "divergence") &&
+        (!have[5] || sized(&b[5], lanes * r * z, 0, "near")) &&
+        (have[6] == have[7]) &&
+        (!have[6] || sized(&b[6], lanes * nstops * r * z, 0, "stop_p")) &&
+        (!have[7] || sized(&b[7], lanes * nstops * r, 0, "stop_ok")) &&
+        sized(&b[8], lanes, 0, "controlled") && sized(&b[9], lanes * d, 0, "reached")) {
+        root_work_t rw;
+        if (!root_work_init(&rw, r, st.nj)) {
+            PyErr_NoMemory();
+        } else {
+            int64_t systems = 0, solves = 0;
+            int status = 1;
+            const cplx *start_p = b[0].buf, *start_vec = b[1].buf;
+            const double *stops = b[2].buf, *until = b[3].buf, *divergence = b[4].buf;
+            cplx *near = have[5] ? b[5].buf : NULL, *stop_p = have[6] ? b[6].buf : NULL;
+            uint8_t *stop_ok = have[7] ? b[7].buf : NULL, *controlled = b[8].buf;
+            double *reached = b[9].buf;
+            Py_BEGIN_ALLOW_THREADS
+            for (Py_ssize_t l = 0; l < lanes && status; l++) {
+                status = march_lane(&st, &rw, l, start_p + l * r, start_vec + l * r * r,
+                                    stops + l * nstops, nstops, until[l], divergence[l],
+                                    near ? near + l * r : NULL,
+                                    stop_p ? stop_p + l * nstops * r : NULL,
+                                    stop_ok ? stop_ok + l * nstops * r : NULL, &br,
+                                    reached + l, &systems, &solves);
+                controlled[l] = status == 1;
+            }
+            Py_END_ALLOW_THREADS
+            root_work_free(&rw);
+            if (!status)
+                PyErr_NoMemory();
+            else
+                out = Py_BuildValue("(y#LL)", br.data ? (const char *)br.data : "",
+                                    (Py_ssize_t)(br.count * br.width * d), (long long)systems,
+                                    (long long)solves);
+        }
+    } else if (!PyErr_Occurred()) {
+        PyErr_SetString(PyExc_ValueError, "march: no stops, or stop_p without stop_ok");
+    }
+    free(br.data);
+    for (int i = 0; i < 9; i++) PyBuffer_Release(&sb[i]);
+    for (int i = 0; i < 10; i++)
+        if (have[i]) PyBuffer_Release(&b[i]);
+    return out;
+}
+
+/* hidden(x0, x1, x2, y0, y1, y2): the step control's parabola test (for the tests). */
+static PyObject *py_hidden(PyObject *self, PyObject *args) {
+    (void)self;
+    double x[3], y[3];
+    if (!PyArg_ParseTuple(args, "dddddd", &x[0], &x[1], &x[2], &y[0], &y[1], &y[2]))
+        return NULL;
+    return PyBool_FromLong(hidden(x[0], x[1], x[2], y[0], y[1], y[2]));
+}
+
 static PyMethodDef methods[] = {
+    {"hidden", py_hidden, METH_VARARGS, "Does a parabola hide a crossing in the step?"},
     {"kernel", py_kernel, METH_VARARGS, "psi_j of Eq. T8.3 and their derivatives."},
-    {"newton", py_newton, METH_VARARGS, "The p-k Newton iteration of many roots."},
+    {"solve", py_solve, METH_VARARGS, "The p-k Newton iteration of many roots."},
+    {"march", py_march, METH_VARARGS, "The p-k speed march of many cases."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_pk",

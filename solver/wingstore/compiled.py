@@ -1,5 +1,5 @@
-"""The compiled part of the flutter solver (``_pk.c``): the p-k Newton iteration and the
-scalar functions of its aerodynamic families (docs/theory.md section 8).
+"""The compiled part of the flutter solver (``_pk.c``): the p-k speed march, its Newton
+iteration and the scalar functions of its aerodynamic families (docs/theory.md section 8).
 
 It is a C extension built with the package (pyproject.toml); an import error says so if
 it is missing, or older than its source (after an edit or a checkout that changed it).
@@ -23,7 +23,7 @@ except ImportError as error:
 if _SOURCE.exists() and _SOURCE.stat().st_mtime > Path(_pk.__file__).stat().st_mtime:
     raise ImportError(f"wingstore: error: {_pk.__file__} is older than {_SOURCE}; {_REBUILD}")
 
-__all__ = ["Kernel", "newton"]
+__all__ = ["Kernel", "hidden", "march", "solve"]
 
 #: The aerodynamic families of _pk.c's kernels (its enum), with their numbers of terms J.
 FAMILIES = {"strip": (0, 5), "dlm": (1, 8)}
@@ -69,4 +69,7 @@ def kernel(family: str, flags: np.ndarray, params: np.ndarray) -> Kernel:
                   np.ascontiguousarray(params, dtype=float))
 
 
-newton = _pk.newton
+#: solve(stack, model, v, p, x, dp, dx, done, tol, iterations): flutter_solver._Stack.solve;
+#: march(stack, start_p, start_vec, stops, until, divergence, near, stop_p, stop_ok,
+#: controlled, reached): flutter_solver._march (their arguments: _pk.c, py_solve, py_march).
+solve, march, hidden = _pk.solve, _pk.march, _pk.hidden

@@ -220,11 +220,17 @@ class _Stack:
         self.s, j = pieces.shape[1:3]
         # (P S, J, r, r): piece i of lane l at l S + i
         self.terms = np.ascontiguousarray(pieces.reshape(-1, j, r, r))
-        self.w2 = np.stack([m.w2 for m in models])
-        self.g_s = np.array([m.g_s for m in models], dtype=float)
-        self.b = np.array([m.b for m in models])
-        self.cos = np.array([m.cos for m in models])
+        self.b = np.array([m.b for m in models], dtype=float)
+        self.cos = np.array([m.cos for m in models], dtype=float)
         self.omega0 = np.stack([m.omega0 for m in models])
+        kern = self.kernel
+        # the stack as _pk.c reads it (stack_parse; its constants in the order of its enum)
+        self.args = (r, self.s, kern.code, kern.flags, kern.params, self.terms,
+                     np.stack([m.w2 for m in models]),
+                     np.array([m.g_s for m in models], dtype=float), self.b, self.cos,
+                     self.omega0, np.array([K_MIN, QUADRATIC, NEXT, ON_AXIS, STATIC_ROOT,
+                                            TIGHT_DAMPING_RATIO, K_QUASI_STATIC, FIRST_STEP,
+                                            MAX_MARCH_POINTS], dtype=float))
 
     def solve(self, lanes: np.ndarray, speed: np.ndarray, p: np.ndarray, x: np.ndarray,
               tol: float = 1e-10, iterations: int = 30) -> tuple[np.ndarray, ...]:
@@ -246,29 +252,15 @@ class _Stack:
         L, n = p.shape
         r = self.r
         p = np.array(p, dtype=complex).reshape(L * n)
-        x0 = np.asarray(x, dtype=complex).reshape(L * n, r)
-        x = x0 / np.einsum("mi,mi->m", x0.conj(), x0)[:, None]  # x0^H x0 = 1
+        x = np.array(x, dtype=complex).reshape(L * n, r)
         dp = np.zeros_like(p)
         dx = np.zeros_like(x)
         done = np.zeros(L * n, dtype=np.uint8)
-        kern = self.kernel
-        compiled.newton(r, self.s, kern.code, kern.flags, kern.params, self.terms, self.w2,
-                        self.g_s, self.b, self.cos, K_MIN, tol,
-                        max(tol, math.sqrt(QUADRATIC * tol)), NEXT, iterations,
-                        np.repeat(np.asarray(lanes, dtype=np.int64), n),
-                        np.repeat(np.asarray(speed, dtype=float), n), p, x, x.conj(), dp, dx,
-                        done)
-        done = done.astype(bool)
-        # D and E are real, so conj(p) is a root with vector conj(x): the same physical root.
-        # Keep every root on the upper half-plane so that two trackers on one root are seen.
-        lower = p.imag < 0
-        p[lower], x[lower], dp[lower], dx[lower] = (p[lower].conj(), x[lower].conj(),
-                                                    dp[lower].conj(), dx[lower].conj())
-        axis = np.abs(p.imag) <= ON_AXIS * np.abs(p)  # and a real root's tangent is real
-        p[axis], dp[axis] = p[axis].real, dp[axis].real
-        norm = np.linalg.norm(x, axis=1)[:, None]
-        return (p.reshape(L, n), (x / norm).reshape(L, n, r), done.reshape(L, n),
-                dp.reshape(L, n), (dx / norm).reshape(L, n, r))
+        compiled.solve(self.args, np.repeat(np.asarray(lanes, dtype=np.int64), n),
+                       np.repeat(np.asarray(speed, dtype=float), n), p, x, dp, dx, done, tol,
+                       iterations)
+        return (p.reshape(L, n), x.reshape(L, n, r), done.astype(bool).reshape(L, n),
+                dp.reshape(L, n), dx.reshape(L, n, r))
 
 
 def damping(p: np.ndarray) -> np.ndarray:
@@ -280,67 +272,6 @@ def _damping_slope(p: np.ndarray, dp: np.ndarray) -> np.ndarray:
     """dg/dV of g = 2 Re p / |p| from dp/dV."""
     mag = np.abs(p)
     return 2.0 * (dp.real * mag - p.real * (p.conj() * dp).real / mag) / (mag * mag)
-
-
-def _mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Modal assurance criterion of the rows of a and b (unit vectors): |a^H b|^2."""
-    return np.abs(np.einsum("...i,...i->...", a.conj(), b)) ** 2
-
-
-def _hidden_crossings(x0: np.ndarray, x1: np.ndarray, x2: np.ndarray, y0: np.ndarray,
-                      y1: np.ndarray, y2: np.ndarray) -> np.ndarray:
-    """Per lane (speeds x (L, 1), dampings y (L, r)): does a parabola through the last three
-    dampings cross zero between the last two speeds while both ends have the same sign (a
-    hump inside the step)?"""
-    # Newton's divided differences: y = y1 + d1 (x - x1) + a2 (x - x1)(x - x2)
-    with np.errstate(divide="ignore", invalid="ignore"):  # lanes with fewer than 3 points
-        d1 = (y2 - y1) / (x2 - x1)
-        a2 = (d1 - (y1 - y0) / (x1 - x0)) / (x2 - x0)
-        curved = a2 != 0.0
-        a2 = np.where(curved, a2, 1.0)
-        vertex = 0.5 * (x1 + x2) - d1 / (2.0 * a2)
-        peak = y1 + d1 * (vertex - x1) + a2 * (vertex - x1) * (vertex - x2)
-    inside = curved & (vertex > x1) & (vertex < x2)
-    same = np.sign(y1) == np.sign(y2)
-    return np.any(inside & same & (np.sign(peak) != np.sign(y2)), axis=-1)
-
-
-def _hidden_crossing(speeds: list[float], g_hist: list[np.ndarray], v: float,
-                     g: np.ndarray) -> bool:
-    """True if a parabola through the last three dampings crosses zero between the last two
-    speeds while both ends have the same sign (a hump inside the step)."""
-    (x0, x1), (y0, y1) = speeds, g_hist
-    return bool(_hidden_crossings(np.array([[x0]]), np.array([[x1]]), np.array([[v]]),
-                                  np.atleast_2d(y0), np.atleast_2d(y1), np.atleast_2d(g))[0])
-
-
-def _steers(p: np.ndarray, v: np.ndarray, b: np.ndarray, cos: np.ndarray) -> np.ndarray:
-    """The roots that steer the march's step (models, roots): oscillatory (reduced
-    frequency above K_QUASI_STATIC) and damped less than TIGHT_DAMPING_RATIO."""
-    return ((-p.real < TIGHT_DAMPING_RATIO * np.abs(p))
-            & (np.abs(p.imag) * b[:, None] > K_QUASI_STATIC * v[:, None] * cos[:, None]))
-
-
-def _coincident(p: np.ndarray, vec: np.ndarray, left: np.ndarray, twin: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray]:
-    """Per root (p (..., n), vec (..., n, r)): does another tracked root sit on the same root
-    (a lost mode)?  And is it a twin: one of two trackers on one conjugate pair?
-
-    Two roots on the real axis that meet and leave it together (``left``: static at the last
-    march point, oscillatory now) are one conjugate pair, which the solver keeps on the
-    upper half-plane: both trackers then sit on one root and no mode is lost.  They stay
-    ``twin`` (the second return) while they sit together.  Only a new lost-mode coincidence
-    steers the step; one that the step control could not resolve (accepted at the smallest
-    step) is not re-examined at every step.
-    """
-    close = np.abs(p[..., :, None] - p[..., None, :]) <= 1e-6 * np.abs(p)[..., :, None]
-    same = np.abs(vec.conj() @ np.swapaxes(vec, -1, -2)) ** 2 > 0.99
-    both = close & same
-    n = p.shape[-1]
-    both[..., np.arange(n), np.arange(n)] = False
-    pair = ((left[..., :, None] & left[..., None, :])
-            | (twin[..., :, None] & twin[..., None, :])) & both
-    return (both & ~pair).any(axis=-1), pair.any(axis=-1)
 
 
 @dataclass
@@ -367,157 +298,61 @@ class _Lanes:
     stop_p: np.ndarray | None = None
     stop_ok: np.ndarray | None = None
     near_divergence: np.ndarray | None = None
+    systems: int = 0  # bordered systems solved (the bench's LAPACK account)
+    solves: int = 0  # root searches (each one Newton iteration at least)
 
 
 def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
            divergence_speeds: np.ndarray | None = None, until: np.ndarray | None = None
            ) -> _Lanes:
     """Follow every root of every model of ``stack`` from the natural modes through its
-    speeds ``stops`` (models, stops; ascending), all models in lockstep; a model with a
-    speed ``until`` ends at its first march point at or past it.
+    speeds ``stops`` (models, stops; ascending); a model with a speed ``until`` ends at its
+    first march point at or past it (compiled: ``_pk.c``, ``march_lane``).
 
     Each step predicts the roots from the last two march points (cubic Hermite in speed,
     with the tangents of :meth:`_Stack.solve`) and corrects them with Newton.  A model's
-    step is halved whenever a root fails to converge, its eigenvector changes much (MAC
-    < 0.9 against the last speed), two roots land on each other, or a parabola through the
-    last dampings hides a sign change inside the step (a hump mode), so no crossing is
-    stepped over; the models do not wait for each other.
+    step is halved whenever a root that steers it (oscillatory, k > K_QUASI_STATIC, damped
+    less than TIGHT_DAMPING_RATIO) fails to converge, its eigenvector changes much (MAC <
+    0.9 against the last speed) or it jumps onto the real axis, two roots land on each
+    other, or a parabola through the last dampings hides a sign change inside the step (a
+    hump mode), so no crossing is stepped over; at the smallest step (1e-6 of the top
+    speed) or after MAX_MARCH_POINTS a step is accepted and the model is no longer
+    ``controlled``.  Near the real axis a p-k root can cross it in a step where Newton
+    cannot follow: from a real start Newton stays real, so a static root that has met
+    another and left the axis with it as one conjugate pair is not found; and a heavily
+    damped pair can vanish just before it reaches the axis, where its two real roots
+    appear (the p-k equation is not analytic in p; docs/theory.md section 8).  So a root
+    that failed and did not steer the step starts once more on the other side of the
+    axis.  Two trackers on one conjugate pair that left the real axis together are
+    twins, not a lost mode.  Every sign change of an oscillatory root's damping between
+    march points is a bracket.
     """
     models = stack.models
     L, r = len(models), stack.r
-    lanes = np.arange(L)
-    nstops = stops.shape[1]
-    omega0 = stack.omega0
-    b, cos = stack.b, stack.cos
-    p_cur = np.stack([m.start_p for m in models])
-    vec_cur = np.stack([m.start_vec for m in models]).astype(complex)
-    d_cur = np.zeros_like(p_cur)
-    dvec_cur = np.zeros_like(vec_cur)
-    p_prev, d_prev = p_cur.copy(), d_cur.copy()
-    g_cur, g_prev = np.zeros((L, r)), np.zeros((L, r))
-    # at V = 0+ the air damps every structural mode (g(0) is exactly 0)
-    sign_cur = -np.ones((L, r))
-    osc_cur = np.abs(p_cur.imag) > STATIC_ROOT * omega0
-    twin_cur = np.zeros((L, r), dtype=bool)  # no root has left the real axis yet
-    coin_cur, _ = _coincident(p_cur, vec_cur, twin_cur, twin_cur)
-    v_cur, v_prev = np.zeros(L), np.zeros(L)
-    steer_cur = _steers(p_cur, v_cur, b, cos)  # the roots that steer the next step
-    points = np.ones(L, dtype=int)  # march points so far, V = 0 included
-    min_step = 1e-6 * np.maximum(stops[:, -1], 1.0)
-    step = np.minimum(stops[:, 0], FIRST_STEP * stops[:, -1])
-    retry = np.zeros(L, dtype=bool)
-    at = np.zeros(L, dtype=int)  # index of the stop being marched to
-    controlled = np.ones(L, dtype=bool)
-    brackets: list[_Bracket] = []
-    out = _Lanes(controlled, brackets)
+    stops = np.ascontiguousarray(stops, dtype=float)
+    out = _Lanes(np.zeros(L, dtype=np.uint8), [], np.zeros(L))
     if record_stops:
-        out.stop_p = np.zeros((L, nstops, r), dtype=complex)
-        out.stop_ok = np.zeros((L, nstops, r), dtype=bool)
+        out.stop_p = np.zeros((L, stops.shape[1], r), dtype=complex)
+        out.stop_ok = np.zeros((L, stops.shape[1], r), dtype=np.uint8)
     if divergence_speeds is not None:
-        best = np.abs(divergence_speeds)  # distance from V = 0
-        out.near_divergence = p_cur.copy()
-    until = np.full(L, np.inf) if until is None else until
-    active = lanes
-    while active.size:
-        a = active
-        stop = stops[a, at[a]]
-        v0 = v_cur[a]
-        st = np.where(retry[a], step[a], np.minimum(2.0 * step[a], stop - v0))
-        step[a] = st
-        # the last stretch to a stop within roundoff of the step goes to the stop itself
-        v = np.where(st >= (1.0 - 1e-9) * (stop - v0), stop, v0 + st)
-        u = (v - v0)[:, None]
-        pc, dc = p_cur[a], d_cur[a]
-        two = (points[a] >= 3)[:, None]  # tangents at both of the last two points
-        one = (points[a] == 2)[:, None]  # at the last point only (the one before is V = 0)
-        span = np.where(points[a] >= 2, v0 - v_prev[a], 1.0)[:, None]
-        secant = (pc - p_prev[a]) / span
-        cubic = (dc + d_prev[a] - 2.0 * secant) / (span * span)
-        quad = np.where(two, (2.0 * dc + d_prev[a] - 3.0 * secant) / span,
-                        (p_prev[a] - pc + dc * span) / (span * span))
-        # cubic Hermite in speed through the last two points (quadratic from V = 0); a
-        # root on the real axis (static) along its tangent, as a pair that split on the
-        # real axis lies on a branch point (a straight line through the last two points
-        # would leave the axis)
-        real = ~osc_cur[a] & (points[a] >= 2)[:, None]
-        guess = np.where(real, pc + u * dc, np.where(
-            two | one, pc + u * (dc + u * (quad + np.where(two, u * cubic, 0.0))), pc))
-        xg = vec_cur[a] + u[..., None] * dvec_cur[a]
-        p, vec, conv, dp, dvec = stack.solve(a, v, guess, xg)
-        # Near the real axis a p-k root can cross it in a step where Newton cannot follow:
-        # from a real start Newton stays real, so a static root that has met another and
-        # left the axis with it as one conjugate pair is not found; and a heavily damped
-        # pair can vanish just before it reaches the axis, where its two real roots appear
-        # (the p-k equation is not analytic in p; docs/theory.md section 8).  So a root
-        # that failed and did not steer the step starts once more on the other side of the
-        # axis: off it by as much as it was predicted to move, or on it.
-        steered = steer_cur[a]
-        rows, cols = np.nonzero(~conv & ~steered & (points[a] >= 2)[:, None])
-        if rows.size:
-            start = guess[rows, cols]
-            shift = np.abs(start - pc[rows, cols]) + STATIC_ROOT * omega0[a[rows], cols]
-            start = np.where(real[rows, cols], start + 1j * shift, start.real)
-            again = stack.solve(a[rows], v[rows], start[:, None], xg[rows, cols][:, None])
-            got = again[2][:, 0]
-            rows, cols = rows[got], cols[got]
-            for whole, part in zip((p, vec, conv, dp, dvec), again, strict=True):
-                whole[rows, cols] = part[got, 0]
-        g = damping(p)
-        # Only oscillatory roots (k > K_QUASI_STATIC) damped less than TIGHT_DAMPING_RATIO
-        # steer the step: the others (lag-like pairs split on the real axis, roots near
-        # divergence) cannot reach zero damping as flutter within a step; divergence is
-        # found separately (p = 0).
-        tight = _steers(p, v, b[a], cos[a])
-        same = _mac(vec_cur[a], vec) >= 0.9
-        # A steering root must not jump onto the real axis within a step (lost to a static
-        # root, its flutter would go unseen); one that reaches it gradually (divergence)
-        # has stopped steering before, as its reduced frequency falls below K_QUASI_STATIC.
-        lost = steered & ~tight & ~same
-        osc = np.abs(p.imag) > STATIC_ROOT * omega0[a]
-        coin, twin = _coincident(p, vec, ~osc_cur[a] & osc, twin_cur[a])
-        ok = ((conv | ~tight).all(axis=1)
-              & (same | ~tight).all(axis=1) & ~lost.any(axis=1)
-              & ~np.any(coin & tight & ~coin_cur[a], axis=1)
-              & ~((points[a] >= 3) & _hidden_crossings(v_prev[a][:, None], v0[:, None],
-                                                       v[:, None], g_prev[a], g_cur[a], g)))
-        accept = ok | (st <= min_step[a]) | (points[a] >= MAX_MARCH_POINTS)
-        controlled[a[accept & ~ok]] = False  # accepted without meeting the step control
-        retry[a] = ~accept
-        step[a[~accept]] = st[~accept] / 2.0
-        if not accept.any():
-            continue
-        k, i = a[accept], np.flatnonzero(accept)
-        pk, veck, gk = p[i], vec[i], g[i]
-        sign, osc = np.sign(gk), osc[i]
-        change = (sign * sign_cur[k] < 0) & osc & osc_cur[k]
-        for row, j in zip(*np.nonzero(change), strict=True):
-            lane = k[row]
-            brackets.append(_Bracket(
-                int(lane), int(j), bool(gk[row, j] > 0), float(v_cur[lane]), float(v[i[row]]),
-                # copies: the march overwrites vec_cur and dvec_cur in place
-                ((p_cur[lane, j], vec_cur[lane, j].copy(), d_cur[lane, j],
-                  dvec_cur[lane, j].copy()),
-                 (pk[row, j], veck[row, j], dp[i[row], j], dvec[i[row], j]))))
-        if divergence_speeds is not None:
-            dist = np.abs(v[i] - divergence_speeds[k])
-            closer = dist < best[k]
-            best[k[closer]] = dist[closer]
-            out.near_divergence[k[closer]] = pk[closer]
-        reached = v[i] >= stop[i]
-        if record_stops:
-            hit = k[reached]
-            out.stop_p[hit, at[hit]] = pk[reached]
-            out.stop_ok[hit, at[hit]] = conv[i][reached] & ~coin[i][reached]
-        v_prev[k], v_cur[k] = v_cur[k], v[i]
-        p_prev[k], d_prev[k] = p_cur[k], d_cur[k]
-        p_cur[k], d_cur[k], vec_cur[k], dvec_cur[k] = pk, dp[i], veck, dvec[i]
-        g_prev[k], g_cur[k] = g_cur[k], gk
-        sign_cur[k], osc_cur[k], coin_cur[k], twin_cur[k] = sign, osc, coin[i], twin[i]
-        steer_cur[k] = tight[i]
-        points[k] += 1
-        at[k[reached]] += 1
-        active = lanes[(at < nstops) & (v_cur < until)]
-    out.reached = v_cur
+        out.near_divergence = np.zeros((L, r), dtype=complex)
+    table, out.systems, out.solves = compiled.march(
+        stack.args, np.stack([m.start_p for m in models]).astype(complex),
+        np.stack([m.start_vec for m in models]).astype(complex), stops,
+        np.full(L, np.inf) if until is None else np.asarray(until, dtype=float),
+        np.full(L, np.inf) if divergence_speeds is None
+        else np.asarray(divergence_speeds, dtype=float),
+        out.near_divergence, out.stop_p, out.stop_ok, out.controlled, out.reached)
+    out.controlled = out.controlled.astype(bool)
+    if record_stops:
+        out.stop_ok = out.stop_ok.astype(bool)
+    rows = np.frombuffer(table, dtype=float).reshape(-1, 5 + 4 * (2 + 2 * r))
+    for row in rows:
+        ends = row[5:].view(complex).reshape(2, 2 * r + 2)
+        out.brackets.append(_Bracket(
+            int(row[0]), int(row[1]), bool(row[2]), float(row[3]), float(row[4]),
+            tuple((end[0], end[1 : r + 1].copy(), end[r + 1], end[r + 2 :].copy())
+                  for end in ends)))
     return out
 
 
