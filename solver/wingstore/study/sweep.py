@@ -50,8 +50,10 @@ _LOG = logging.getLogger("wingstore.study")
 #: A study of one chunk whose estimated work (Study.work) is at most this is solved in
 #: Snakemake's own process (rule solve_quick), not in a job of its own: about what such a
 #: job costs beyond its work, a forked process's first use of the solvers' caches locally
-#: (0.1-0.3 s, docs/scaling.md), a cluster job's start-up (3-4 s) on a cluster.
-IN_PROCESS_SECONDS = 1.0
+#: (0.1-0.3 s), a cluster job's start-up (3-4 s) on a cluster; but the quick studies run
+#: one at a time, so that 1 s put too much work in one line: make figures 16.2-16.6 s with
+#: 0.5, 17.9-19.2 s with 1 (alternating runs, docs/scaling.md).
+IN_PROCESS_SECONDS = 0.5
 
 #: Largest number of points of one study (the product of its axes' lengths), checked
 #: before any case is built.  Checking the points is linear in them (docs/scaling.md, "How
