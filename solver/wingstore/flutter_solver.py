@@ -6,9 +6,9 @@ this step) and the aeroelastic roots p = sigma + i w are followed in speed
 by Hassig's p-k method, each root tracked by eigenvector correlation.
 Every zero crossing of sigma is refined to |g| < 1e-8 (docs/theory.md,
 section 8).  The aerodynamic matrix is assembled once per case (strip
-theory, Eq. T8.2, or the doublet lattice, Eq. T7b.5: ``aero.unsteady``),
-and the Newton iterations of many roots, speeds and cases run together in
-batched numpy and LAPACK calls (``flutter_batch``, ``vg_batch``).
+theory, Eq. T8.2, or the doublet lattice, Eq. T7b.5: ``aero.unsteady``); the
+march and its Newton iteration are compiled (``_pk.c``, :mod:`wingstore.compiled`),
+many cases in one call (``flutter_batch``, ``vg_batch``).
 """
 
 from __future__ import annotations
@@ -47,10 +47,10 @@ BASE_STEPS = 40
 FIRST_STEP = 1.0 / (4 * BASE_STEPS)
 #: Speed points after which the march stops refining steps (a bound on the work).
 MAX_MARCH_POINTS = 3000
-#: Cases solved together at most (flutter_batch, vg_batch): above about 100 the shared numpy
-#: and LAPACK calls gain little, while the memory of a Newton step grows with the number
-#: times the aerodynamic terms J: MAX_LANES for strip theory's 5 terms, proportionally
-#: fewer for more (the doublet lattice's 8 a piece of k: 80).
+#: Cases solved together at most (flutter_batch, vg_batch): the compiled march gains nothing
+#: from more (it marches one case after the other), while the stack's matrices grow with
+#: the number times the aerodynamic terms J: MAX_LANES for strip theory's 5 terms,
+#: proportionally fewer for more (the doublet lattice's 8 a piece of k: 80).
 MAX_LANES = 128
 #: Damping |g| to which a crossing is refined.
 CROSSING_TOLERANCE = 1e-8
@@ -202,10 +202,9 @@ class _Stack:
     solved together.
 
     Every array is stacked over lanes (an independent root search of one model: a speed
-    march of one case, or the refinement of one crossing) and the roots of each lane; the
-    Newton iteration runs on all unconverged roots of all lanes at once, so that its numpy
-    and LAPACK calls are shared (docs/theory.md, section 8).  The aerodynamics of a lane
-    is, on each of S pieces of k (``aero.pieces``; strip theory one, the doublet
+    march of one case, or the refinement of one crossing) and the roots of each lane, as
+    the compiled solver reads them (``args``; docs/theory.md, section 8).  The
+    aerodynamics of a lane is, on each of S pieces of k (``aero.pieces``; strip theory one, the doublet
     lattice's spline 20), J real matrices A_j times scalar functions; the family's
     ``kernel`` gives those scalars psi_j, their derivatives (Eq. T8.3) and each root's
     piece.
@@ -246,7 +245,7 @@ class _Stack:
         T7b.5).  A root has converged when its last
         correction is below ``tol`` relative, or below sqrt(QUADRATIC * tol), after which
         Newton's quadratic convergence leaves an error far below ``tol`` (docs/theory.md,
-        section 8).  Only unconverged roots are iterated.  Returns the roots (L, n), unit
+        section 8).  Compiled: ``_pk.c``, ``solve_root``.  Returns the roots (L, n), unit
         vectors (L, n, r), whether each converged (L, n), and dp/dV, dx/dV.
         """
         L, n = p.shape
@@ -522,9 +521,9 @@ def flutter_batch(cases: Sequence[Case | dict], max_speed: float | Sequence[floa
     """:func:`flutter` of many cases, solved together: the same answers, point by point.
 
     The cases are grouped by basis size (number of natural modes); each group's speed
-    marches run in lockstep, every Newton iteration on the unconverged roots of all its
-    cases at once, and the crossings of all its cases are refined together.  Each case
-    keeps its own step control, so the result for a case does not depend on the others.
+    marches are one call of the compiled march, and the crossings of all its cases are
+    refined together.  Each case keeps its own step control, so the result for a case
+    does not depend on the others.
 
     ``max_speed`` is one top speed for all, or one per case (m/s).  ``stop_past`` (one for
     all, or one per case; None: the whole range) ends a case's march at its first speed at
