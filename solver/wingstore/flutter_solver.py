@@ -204,10 +204,10 @@ class _Stack:
     Every array is stacked over lanes (an independent root search of one model: a speed
     march of one case, or the refinement of one crossing) and the roots of each lane, as
     the compiled solver reads them (``args``; docs/theory.md, section 8).  The
-    aerodynamics of a lane is, on each of S pieces of k (``aero.pieces``; strip theory one, the doublet
-    lattice's spline 20), J real matrices A_j times scalar functions; the family's
-    ``kernel`` gives those scalars psi_j, their derivatives (Eq. T8.3) and each root's
-    piece.
+    aerodynamics of a lane is, on each of S pieces of k (``aero.pieces``; strip theory
+    one, the doublet lattice's spline 20), J real matrices A_j times scalar functions; the
+    family's ``kernel`` gives those scalars psi_j, their derivatives (Eq. T8.3) and each
+    root's piece.
     """
 
     def __init__(self, models: list[_Model]):
