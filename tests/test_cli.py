@@ -157,3 +157,23 @@ def test_version():
     out = _run("--version")
     assert out == f"wingstore {wingstore.__version__}\n"
     assert wingstore.__version__ == version("wingstore")
+
+
+def test_a_missing_compiled_solver_is_one_line_and_only_for_p_k(tmp_path):
+    """Without the compiled part (not built, or older than _pk.c), flutter and vg end in
+    one line naming it and what to do, exit status 1; divergence does not need it."""
+    script = (
+        "import sys; sys.modules['wingstore._pk'] = None\n"
+        "from wingstore.cli import main\n"
+        "sys.exit(main(sys.argv[1:]))\n")
+    for args, status in ((["flutter"], 1), (["vg", "--speeds", "50:100:3"], 1),
+                         (["divergence"], 0)):
+        done = subprocess.run([sys.executable, "-c", script, *args, str(GOLAND_YAML)],
+                              capture_output=True, text=True, cwd=ROOT)
+        assert done.returncode == status, done.stderr
+        if status:
+            assert done.stderr.count("\n") == 1, done.stderr
+            assert done.stderr.startswith("wingstore: error: the compiled part of the "
+                                          "flutter solver is not built"), done.stderr
+            assert "make .venv/.installed-stamp" in done.stderr
+            assert not done.stdout

@@ -16,10 +16,10 @@ import numpy as np
 import scipy.special
 
 from .case import Case
-from .compiled import Kernel, kernel
 from .structure import Galerkin
 
 if TYPE_CHECKING:
+    from .compiled import Kernel
     from .dlm import DLMAero
 
 __all__ = ["UnsteadyAero", "aerodynamic_offset", "aerodynamics", "lift_slope", "static_aero",
@@ -273,7 +273,10 @@ class UnsteadyAero:
         """The scalars of Eq. T8.3 for a stack of cases (the flutter solver's lanes):
         psi_j = Re phi_j + (p / w) Im phi_j for phi = (-w^2, i w V, V^2, i w V C, V^2 C)
         of Eq. T8.2 and their derivatives, with each case's Theodorsen function
-        (compiled: ``_pk.c``, as :func:`theodorsen_derivative`)."""
+        (compiled: ``_pk.c``, as :func:`theodorsen_derivative`; imported here, so that
+        the static and vibration analyses do not need the compiled part)."""
+        from .compiled import kernel
+
         return kernel("strip", [a.kind == "rational" for a in aeros], np.ravel(_RATIONAL))
 
 

@@ -22,10 +22,7 @@ from typing import Any, NoReturn
 import numpy as np
 
 from . import __version__
-from .case import Case, CaseError, load_case
-from .flutter_solver import DEFAULT_MAX_SPEED, flutter, vg
-from .static import divergence, static_response
-from .vibration import modes
+from .case import DEFAULT_MAX_SPEED, Case, CaseError, load_case
 
 
 class _Parser(argparse.ArgumentParser):
@@ -141,6 +138,8 @@ def _aerodynamics(case: Case) -> tuple[dict[str, Any], list[str]]:
 
 
 def _modes(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .vibration import modes
+
     m = modes(load_case(args.case), count=args.count)
     data = {
         "frequencies_hz": m.frequencies_hz.tolist(),
@@ -158,6 +157,8 @@ def _modes(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
 
 def _static(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .static import static_response
+
     case = load_case(args.case)
     r = static_response(case, pressure=args.pressure, pressure_ratio=args.pressure_ratio)
     aero, rows = _aerodynamics(case)
@@ -170,6 +171,8 @@ def _static(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
 
 def _divergence(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .static import divergence
+
     case = load_case(args.case)
     d = divergence(case)
     aero, rows = _aerodynamics(case)
@@ -184,6 +187,8 @@ def _divergence(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
 
 def _flutter(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .flutter_solver import flutter
+
     case = load_case(args.case)
     f = flutter(case, max_speed=args.max_speed)
     aero, rows = _aerodynamics(case)
@@ -230,6 +235,8 @@ def _flutter(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
 
 def _vg(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .flutter_solver import vg
+
     # xarray and matplotlib only when needed
     from .report.vg import plot_vg, vg_dataset
     from .study.files import to_netcdf
@@ -302,6 +309,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CaseError as exc:
         print(f"wingstore: error: {exc}", file=sys.stderr)
         return 2
+    except ImportError as exc:  # the compiled solver not built, or older than its source
+        if not str(exc).startswith("wingstore: error:"):
+            raise
+        print(exc, file=sys.stderr)
+        return 1
     # A valid case the solver cannot handle (numbers at the ends of their ranges) is named
     # with the reason, in one line: never a traceback.
     except (ArithmeticError, ValueError, np.linalg.LinAlgError, RuntimeError,

@@ -30,13 +30,16 @@ from dataclasses import dataclass
 from functools import lru_cache
 from importlib.metadata import version
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.interpolate
 
 from .case import Case
-from .compiled import Kernel, kernel
 from .structure import Galerkin
+
+if TYPE_CHECKING:
+    from .compiled import Kernel
 
 __all__ = ["CACHE_ENV", "K_GRID", "DLMAero", "Mesh", "Planform", "aerogrid", "lattice",
            "static_aero", "symmetric_qjj", "symmetric_qjjs"]
@@ -614,4 +617,6 @@ class DLMAero:
         piece's functions R = I = t^d of k: real rows psi = V^2 R, (0, V^2 R' k / w,
         V (2 R - k R')); imaginary rows psi = q V^2 I, (V^2 I / w, q V^2 (k I' - I) / w,
         q V (2 I - k I'))."""
+        from .compiled import kernel
+
         return kernel("dlm", np.zeros(len(aeros)), _KNOTS)
