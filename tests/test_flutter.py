@@ -343,17 +343,6 @@ def test_a_vanished_pair_is_followed_on_the_real_axis():
     assert ten.flutter_speed_m_s == pytest.approx(eleven.flutter_speed_m_s, rel=1e-12)
 
 
-def _stack_args(kern, terms, w2, g_s, b, cos, pieces):
-    """A stack of models as _pk.c reads it (flutter_solver._Stack.args)."""
-    from wingstore import flutter_solver as fs
-
-    constants = np.array([fs.K_MIN, fs.QUADRATIC, fs.NEXT, fs.ON_AXIS, fs.STATIC_ROOT,
-                          fs.TIGHT_DAMPING_RATIO, fs.K_QUASI_STATIC, fs.FIRST_STEP,
-                          fs.MAX_MARCH_POINTS])
-    return (terms.shape[-1], pieces, kern.code, kern.flags, kern.params, terms, w2, g_s, b,
-            cos, np.sqrt(w2), constants)
-
-
 @pytest.mark.parametrize("family", ["strip", "dlm"])
 def test_one_compiled_newton_step_is_the_bordered_solve(family):
     """One Newton iteration of _pk.c's solve against the bordered system of docs/theory.md
@@ -363,7 +352,7 @@ def test_one_compiled_newton_step_is_the_bordered_solve(family):
     then, as the solver does, roots below the axis conjugated and vectors made unit."""
     from wingstore import compiled, dlm
     from wingstore.aero import UnsteadyAero
-    from wingstore.flutter_solver import K_MIN
+    from wingstore.flutter_solver import K_MIN, _stack_args
 
     rng = np.random.default_rng(7)
     models, r, m = 2, 6, 40
@@ -380,8 +369,9 @@ def test_one_compiled_newton_step_is_the_bordered_solve(family):
     guess = rng.standard_normal((m, r)) + 1j * rng.standard_normal((m, r))
     new_p, new_x = p.copy(), guess.copy()
     dp, dx, done = np.zeros(m, complex), np.zeros((m, r), complex), np.zeros(m, np.uint8)
-    compiled.solve(_stack_args(kern, a, w2, g_s, b, cos, pieces), model, v, new_p, new_x, dp,
-                   dx, done, 1e-10, 1)
+    stack = _stack_args(kern, a.reshape(models, pieces, kern.terms, r, r), w2, g_s, b, cos,
+                        np.sqrt(w2))
+    compiled.solve(stack, model, v, new_p, new_x, dp, dx, done, 1e-10, 1)
 
     x = guess / (np.abs(guess) ** 2).sum(axis=1)[:, None]  # x0 = x / |x|^2, x0^H x = 1
     x0h = x.conj()
@@ -457,11 +447,12 @@ def test_the_compiled_solver_refuses_arrays_of_the_wrong_size():
     """A wrong size would read or write outside an array: a ValueError naming it."""
     from wingstore import compiled
     from wingstore.aero import UnsteadyAero
+    from wingstore.flutter_solver import _stack_args
 
     kern = UnsteadyAero.kernel([type("A", (), {"kind": "exact"})])
     r, m = 3, 2
-    stack = _stack_args(kern, np.zeros((1, 5, r, r)), np.ones((1, r)), np.zeros(1),
-                        np.ones(1), np.ones(1), 1)
+    stack = _stack_args(kern, np.zeros((1, 1, 5, r, r)), np.ones((1, r)), np.zeros(1),
+                        np.ones(1), np.ones(1), np.ones((1, r)))
 
     def args(**change):
         arrays = {"model": np.zeros(m, np.int64), "v": np.ones(m), "p": np.ones(m, complex) * 1j,

@@ -1,11 +1,12 @@
-/* The p-k Newton iteration, compiled: the scalar functions psi_j of Eq. T8.3 and their
- * derivatives (the family's kernel: strip theory, Eq. T8.2, or the doublet lattice's
- * spline, Eq. T7b.6), the assembly of Eq. T8.3 and the bordered solve of docs/theory.md
- * section 8, root by root, each root iterated to convergence (flutter_solver._Stack.solve).
+/* The p-k speed march and its Newton iteration, compiled (docs/theory.md section 8): the
+ * scalar functions psi_j of Eq. T8.3 and their derivatives (the family's kernel: strip
+ * theory, Eq. T8.2, or the doublet lattice's spline, Eq. T7b.6), the assembly of Eq. T8.3
+ * and the bordered solve, each root iterated to convergence (flutter_solver._Stack.solve),
+ * and the march with its step control (flutter_solver._march), each case alone.
  *
- * numpy did this in about 60 array calls per iteration, whatever the number of roots, each
- * a pass over memory; here each root's (r + 1)-square system is assembled and solved
- * where it lies in cache.  The solve is Gaussian elimination with partial pivoting by
+ * numpy did this in about 60 array calls per Newton iteration and 40 per march step,
+ * whatever the number of roots, each a pass over memory; here each root's (r + 1)-square
+ * system is assembled and solved where it lies in cache.  The solve is Gaussian elimination with partial pivoting by
  * |Re| + |Im|, as LAPACK's zgetrf, so the result is LAPACK's to roundoff.  Complex products
  * are written out in real arithmetic: C's complex multiplication checks every product for
  * infinities and NaNs (C11 Annex G), which doubles the time of the elimination; and the
@@ -285,7 +286,8 @@ static int bordered(const work_t *ws, int64_t r, int64_t nj, const double *a,
 
 /* ------------------------------------------------------------------ one root
  * Newton's method for one root (flutter_solver._Stack.solve), root of model `lane` at speed
- * v from the guess p, x: x is scaled so that x0^H x = 1 with x0 the scaled guess; the
+ * v from the guess p, x: x0 = x / |x|^2 is the first iterate and the normalisation's row,
+ * x0^H x = 1 (which the guess meets when |x| = 1, as the march's nearly do); the
  * iteration ends when the last correction of p is below tol relative, or below loose
  * (sqrt(QUADRATIC tol)), or when the next one, estimated by quadratic convergence from the
  * last two (rel^3 / last^2), is below NEXT tol; at most `iterations`; a root whose
@@ -463,7 +465,7 @@ static int hidden(double x0, double x1, double x2, double y0, double y1, double 
 typedef struct {  /* one lane's state at a march point, per root */
     cplx *p, *d, *vec, *dvec;
     double *g;
-    uint8_t *sign_neg, *osc, *twin, *coin, *steer;
+    uint8_t *osc, *twin, *coin, *steer;
 } point_t;
 
 static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cplx *start_p,
@@ -476,7 +478,7 @@ static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cp
     const double tol = 1e-10;
     const int64_t iterations = 30;
     /* the last march point (cur), the one before (prev: p, d, g only) and the trial (new) */
-    const size_t cz = (size_t)(6 * r + 4 * r * r), dz = (size_t)(4 * r), bz = (size_t)(12 * r);
+    const size_t cz = (size_t)(6 * r + 4 * r * r), dz = (size_t)(4 * r), bz = (size_t)(10 * r);
     cplx *zb = calloc(cz, sizeof(cplx));
     double *db = calloc(dz, sizeof(double));
     uint8_t *bb = calloc(bz, 1);
@@ -485,13 +487,13 @@ static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cp
         return 0;
     }
     point_t cur = {zb, zb + r, zb + 2 * r, zb + 2 * r + r * r, db, bb, bb + r, bb + 2 * r,
-                   bb + 3 * r, bb + 4 * r};
+                   bb + 3 * r};
     point_t nw = {zb + 2 * r + 2 * r * r, zb + 3 * r + 2 * r * r, zb + 4 * r + 2 * r * r,
-                  zb + 4 * r + 3 * r * r, db + r, bb + 5 * r, bb + 6 * r, bb + 7 * r,
-                  bb + 8 * r, bb + 9 * r};
+                  zb + 4 * r + 3 * r * r, db + r, bb + 4 * r, bb + 5 * r, bb + 6 * r,
+                  bb + 7 * r};
     cplx *p_prev = zb + 4 * r + 4 * r * r, *d_prev = p_prev + r;
     double *g_prev = db + 2 * r, *sign_cur = db + 3 * r;
-    uint8_t *conv = bb + 10 * r, *left = bb + 11 * r;
+    uint8_t *conv = bb + 8 * r, *left = bb + 9 * r;
     int status = 1;
     for (int64_t j = 0; j < r; j++) {
         cur.p[j] = p_prev[j] = start_p[j];
@@ -638,6 +640,16 @@ static int kernel_args(int family, Py_buffer *flags, Py_buffer *params, kernel_t
     return 1;
 }
 
+static int lanes_valid(const int64_t *model, Py_ssize_t m, Py_ssize_t models) {
+    for (Py_ssize_t e = 0; e < m; e++)
+        if (model[e] < 0 || model[e] >= models) {
+            PyErr_Format(PyExc_ValueError, "model %lld: not one of the %zd", (long long)model[e],
+                         models);
+            return 0;
+        }
+    return 1;
+}
+
 /* kernel(family, flags, params, lanes, p, w, v, k, coef, piece): psi_j and derivatives
  * (coef (m, 4, J) complex) and piece (m,) int64 of m roots, as flutter_solver uses them. */
 static PyObject *py_kernel(PyObject *self, PyObject *args) {
@@ -660,11 +672,7 @@ static PyObject *py_kernel(PyObject *self, PyObject *args) {
         !sized(&b[8], m * (Py_ssize_t)sizeof(int64_t), 0, "piece"))
         goto done;
     const int64_t *lanes = b[2].buf;
-    for (Py_ssize_t e = 0; e < m; e++)
-        if (family == STRIP && (lanes[e] < 0 || lanes[e] >= b[0].len)) {
-            PyErr_Format(PyExc_ValueError, "lane %lld: no flag", (long long)lanes[e]);
-            goto done;
-        }
+    if (family == STRIP && !lanes_valid(lanes, m, b[0].len)) goto done;  /* a flag each */
     for (Py_ssize_t e = 0; e < m; e++)
         ((int64_t *)b[8].buf)[e] =
             psi(&kern, lanes[e], ((cplx *)b[3].buf)[e], ((double *)b[4].buf)[e],
@@ -698,16 +706,6 @@ static int stack_parse(PyObject *args, stack_t *st, Py_buffer *b) {
     }
     for (int i = 0; i < 9; i++) PyBuffer_Release(&b[i]);
     return 0;
-}
-
-static int lanes_valid(const int64_t *model, Py_ssize_t m, Py_ssize_t models) {
-    for (Py_ssize_t e = 0; e < m; e++)
-        if (model[e] < 0 || model[e] >= models) {
-            PyErr_Format(PyExc_ValueError, "model %lld: not one of the %zd", (long long)model[e],
-                         models);
-            return 0;
-        }
-    return 1;
 }
 
 /* solve(stack, model, v, p, x, dp, dx, done, tol, iterations): solve_root for each of m
@@ -860,4 +858,16 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_pk",
                                     "The compiled p-k Newton iteration (_pk.c).", -1,
                                     methods, NULL, NULL, NULL, NULL};
 
-PyMODINIT_FUNC PyInit__pk(void) { return PyModule_Create(&module); }
+/* FAMILIES: {name: (code, J)} of the kernels above (wingstore.compiled.FAMILIES). */
+PyMODINIT_FUNC PyInit__pk(void) {
+    PyObject *mod = PyModule_Create(&module);
+    PyObject *families = Py_BuildValue("{s:(iL),s:(iL)}", "strip", STRIP,
+                                       (long long)terms_of(STRIP), "dlm", DLM,
+                                       (long long)terms_of(DLM));
+    if (!mod || !families || PyModule_AddObject(mod, "FAMILIES", families) < 0) {
+        Py_XDECREF(families);
+        Py_XDECREF(mod);
+        return NULL;
+    }
+    return mod;
+}

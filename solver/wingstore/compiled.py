@@ -25,8 +25,8 @@ if _SOURCE.exists() and _SOURCE.stat().st_mtime > Path(_pk.__file__).stat().st_m
 
 __all__ = ["Kernel", "hidden", "march", "solve"]
 
-#: The aerodynamic families of _pk.c's kernels (its enum), with their numbers of terms J.
-FAMILIES = {"strip": (0, 5), "dlm": (1, 8)}
+#: The aerodynamic families of _pk.c's kernels: name -> (its code, its number of terms J).
+FAMILIES = _pk.FAMILIES
 
 
 @dataclass(frozen=True)

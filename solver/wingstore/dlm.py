@@ -543,13 +543,9 @@ def _piece(k: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return piece, k - _KNOTS[piece]
 
 
-def _powers(t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """t^d and d t^(d-1) (len(t), 4), d = 0 ... 3: a piece's scalar functions of k and
-    their k-derivatives."""
-    powers = t[:, None] ** np.arange(4)
-    slopes = np.zeros_like(powers)
-    slopes[:, 1:] = np.arange(1, 4) * powers[:, :3]
-    return powers, slopes
+def _powers(t: np.ndarray) -> np.ndarray:
+    """t^d (len(t), 4), d = 0 ... 3: a piece's scalar functions of k."""
+    return t[:, None] ** np.arange(4)
 
 
 class DLMAero:
@@ -603,7 +599,7 @@ class DLMAero:
             mass = np.einsum("m,mab->ab", _RE_WEIGHTS[-1, 2], self.terms[:m])
             return (omega**2 * self._scale)[:, None, None] * mass + 0j
         piece, t = _piece(omega * self.semichord / (speed * self.cos))
-        powers, _ = _powers(t)
+        powers = _powers(t)
         weights = np.concatenate([np.einsum("nd,ndm->nm", powers, _RE_WEIGHTS[piece]),
                                   1j * np.einsum("nd,ndm->nm", powers, _IM_WEIGHTS[piece])],
                                  axis=1)  # (len(omega), 2 M): the table rows' weights

@@ -197,6 +197,22 @@ class _Model:
         return float(np.clip(np.vdot(x, self.bending @ x).real / total, 0.0, 1.0))
 
 
+def _stack_args(kernel: compiled.Kernel, pieces: np.ndarray, w2: np.ndarray, g_s: np.ndarray,
+                b: np.ndarray, cos: np.ndarray, omega0: np.ndarray) -> tuple:
+    """Models as _pk.c reads them (``stack_parse``): their family's kernel, the matrices
+    A_j of each piece of k (P, S, J, r, r; piece i of model l at l S + i), modal
+    stiffness w2 and natural frequencies omega0 (P, r), structural damping g_s, semichord
+    b and cos of the sweep (P,), then the solver's constants in the order of _pk.c's
+    enum."""
+    models, s, j, r, _ = pieces.shape
+    f8 = np.float64
+    return (r, s, kernel.code, kernel.flags, kernel.params,
+            np.ascontiguousarray(pieces.reshape(models * s, j, r, r), dtype=f8),
+            *(np.ascontiguousarray(a, dtype=f8) for a in (w2, g_s, b, cos, omega0)),
+            np.array([K_MIN, QUADRATIC, NEXT, ON_AXIS, STATIC_ROOT, TIGHT_DAMPING_RATIO,
+                      K_QUASI_STATIC, FIRST_STEP, MAX_MARCH_POINTS], dtype=f8))
+
+
 class _Stack:
     """The p-k roots of many models of one basis size r and one aerodynamic family,
     solved together.
@@ -213,23 +229,13 @@ class _Stack:
     def __init__(self, models: list[_Model]):
         self.models = models
         self.r = models[0].r
-        r = self.r
-        self.kernel = models[0].aero.kernel([m.aero for m in models])
-        pieces = np.stack([m.aero.pieces for m in models])  # (P, S, J, r, r)
-        self.s, j = pieces.shape[1:3]
-        # (P S, J, r, r): piece i of lane l at l S + i
-        self.terms = np.ascontiguousarray(pieces.reshape(-1, j, r, r))
-        self.b = np.array([m.b for m in models], dtype=float)
-        self.cos = np.array([m.cos for m in models], dtype=float)
-        self.omega0 = np.stack([m.omega0 for m in models])
-        kern = self.kernel
-        # the stack as _pk.c reads it (stack_parse; its constants in the order of its enum)
-        self.args = (r, self.s, kern.code, kern.flags, kern.params, self.terms,
-                     np.stack([m.w2 for m in models]),
-                     np.array([m.g_s for m in models], dtype=float), self.b, self.cos,
-                     self.omega0, np.array([K_MIN, QUADRATIC, NEXT, ON_AXIS, STATIC_ROOT,
-                                            TIGHT_DAMPING_RATIO, K_QUASI_STATIC, FIRST_STEP,
-                                            MAX_MARCH_POINTS], dtype=float))
+        self.args = _stack_args(models[0].aero.kernel([m.aero for m in models]),
+                                np.stack([m.aero.pieces for m in models]),
+                                np.stack([m.w2 for m in models]),
+                                np.array([m.g_s for m in models]),
+                                np.array([m.b for m in models]),
+                                np.array([m.cos for m in models]),
+                                np.stack([m.omega0 for m in models]))
 
     def solve(self, lanes: np.ndarray, speed: np.ndarray, p: np.ndarray, x: np.ndarray,
               tol: float = 1e-10, iterations: int = 30) -> tuple[np.ndarray, ...]:
@@ -297,8 +303,6 @@ class _Lanes:
     stop_p: np.ndarray | None = None
     stop_ok: np.ndarray | None = None
     near_divergence: np.ndarray | None = None
-    systems: int = 0  # bordered systems solved (the bench's LAPACK account)
-    solves: int = 0  # root searches (each one Newton iteration at least)
 
 
 def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
@@ -335,7 +339,7 @@ def _march(stack: _Stack, stops: np.ndarray, record_stops: bool = False,
         out.stop_ok = np.zeros((L, stops.shape[1], r), dtype=np.uint8)
     if divergence_speeds is not None:
         out.near_divergence = np.zeros((L, r), dtype=complex)
-    table, out.systems, out.solves = compiled.march(
+    table, _, _ = compiled.march(
         stack.args, np.stack([m.start_p for m in models]).astype(complex),
         np.stack([m.start_vec for m in models]).astype(complex), stops,
         np.full(L, np.inf) if until is None else np.asarray(until, dtype=float),
