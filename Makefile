@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed-stamp
 
 .PHONY: test test-cluster lint udunits figures baselines bench clean
 
-$(STAMP): pyproject.toml constraints.txt solver/wingstore/_pk.c
+$(STAMP): pyproject.toml constraints.txt solver/wingstore/_pk.c solver/wingstore/_newton.h
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 11) and "Python >= 3.11 is required")'
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e ".[test,pipeline]"

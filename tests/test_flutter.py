@@ -10,6 +10,7 @@ import json
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -343,19 +344,34 @@ def test_a_vanished_pair_is_followed_on_the_real_axis():
     assert ten.flutter_speed_m_s == pytest.approx(eleven.flutter_speed_m_s, rel=1e-12)
 
 
+@pytest.fixture(params=["avx2", "any"])
+def build(request):
+    """Each build of the compiled Newton iteration this machine runs, in turn."""
+    from wingstore import compiled
+
+    if request.param not in compiled.BUILDS:
+        pytest.skip(f"this machine does not run the {request.param} build")
+    before = compiled.use()
+    compiled.use(request.param)
+    yield request.param
+    compiled.use(before)
+
+
+@pytest.mark.parametrize("r", [6, 7, 10])
 @pytest.mark.parametrize("family", ["strip", "dlm"])
-def test_one_compiled_newton_step_is_the_bordered_solve(family):
+def test_one_compiled_newton_step_is_the_bordered_solve(family, r, build):
     """One Newton iteration of _pk.c's solve against the bordered system of docs/theory.md
     section 8 assembled in numpy from the kernel's psi_j and solved by LAPACK: random
     models (strip theory's one piece of 5 terms, exact and rational C(k); the lattice's
     pieces of 8), roots above, below and on the real axis (there w = Im p does not move);
-    then, as the solver does, roots below the axis conjugated and vectors made unit."""
+    then, as the solver does, roots below the axis conjugated and vectors made unit.  Each
+    build, and r + 1 below, at and above a multiple of the columns' padding."""
     from wingstore import compiled, dlm
     from wingstore.aero import UnsteadyAero
     from wingstore.flutter_solver import K_MIN, _stack_args
 
     rng = np.random.default_rng(7)
-    models, r, m = 2, 6, 40
+    models, m = 2, 40
     kern = (UnsteadyAero.kernel([type("A", (), {"kind": k}) for k in ("exact", "rational")])
             if family == "strip" else dlm.DLMAero.kernel([None] * models))
     pieces = 1 if family == "strip" else len(dlm.K_GRID)
@@ -411,6 +427,31 @@ def test_one_compiled_newton_step_is_the_bordered_solve(family):
         scale = np.abs(want).reshape(m, -1).max(axis=1)
         assert (np.abs(got - want).reshape(m, -1).max(axis=1) <= 1e-11 * scale).all()
     assert done.sum() < m  # one iteration: most roots are far from converged
+
+
+def test_the_builds_of_the_compiled_iteration_give_one_answer():
+    """The AVX2 build (fused multiply-adds, four doubles a vector) and the one for any
+    machine round differently, nothing else: the Goland wing with stores, its flutter
+    and divergence speeds and every crossing within 1e-10 relative, the same crossings,
+    labels and flags."""
+    from wingstore import compiled
+
+    if "avx2" not in compiled.BUILDS:
+        pytest.skip("this machine runs one build")
+    before = compiled.use()
+    case = wingstore.load_case(str(Path(__file__).parents[1] / "examples" / "goland_stores.yaml"))
+    try:
+        got = {b: (compiled.use(b), wingstore.flutter(case))[1] for b in ("avx2", "any")}
+    finally:
+        compiled.use(before)
+    fast, plain = got["avx2"], got["any"]
+    assert fast.converged and plain.converged and len(fast.crossings) >= 2
+    assert [(c.mode, c.direction, c.kind) for c in fast.crossings] == [
+        (c.mode, c.direction, c.kind) for c in plain.crossings]
+    for a, b in zip(fast.crossings, plain.crossings, strict=True):
+        assert a.speed_m_s == pytest.approx(b.speed_m_s, rel=1e-10)
+        assert a.frequency_hz == pytest.approx(b.frequency_hz, rel=1e-10)
+    assert fast.divergence_speed_m_s == pytest.approx(plain.divergence_speed_m_s, rel=1e-10)
 
 
 def test_the_strip_kernel_is_theodorsen_and_its_derivatives():

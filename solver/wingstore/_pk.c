@@ -22,6 +22,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 typedef double complex cplx;
 
@@ -29,6 +30,8 @@ static inline cplx mul(cplx a, cplx b) {
     return CMPLX(creal(a) * creal(b) - cimag(a) * cimag(b),
                  creal(a) * cimag(b) + cimag(a) * creal(b));
 }
+
+static inline double abs2(cplx a) { return creal(a) * creal(a) + cimag(a) * cimag(a); }
 
 static inline cplx inverse(cplx a) {
     double re = creal(a), im = cimag(a);
@@ -133,170 +136,58 @@ static int64_t psi(const kernel_t *kern, int64_t model, cplx p, double w, double
 }
 
 static int64_t terms_of(int family) { return family == STRIP ? 5 : 8; }
-
 /* ------------------------------------------------------------------ the Newton step
  * One root's Newton step of (x, p) and tangent d(x, p)/dV (each r + 1) with the p-k
  * condition w = Im p eliminated (docs/theory.md section 8), from its matrices A (J, r, r),
  * the modal stiffness w2 (r), structural damping g, the kernel's coef (4, J), w = max(|Im
  * p|, floor), x (r) and the normalisation's row x0h (r).  Returns 0 for a singular system
- * (an exact zero pivot). */
+ * (an exact zero pivot).
+ *
+ * Everything is stored by columns, each padded to LD = WIDTH * ceil((r + 1) / WIDTH)
+ * doubles, zero past the last row, with real and imaginary parts apart (work_t), so that
+ * every loop of the assembly, the elimination and the back substitution is whole vectors
+ * down a column.  The A_j come as columns too (flutter_solver._stack_args: A_j^T padded to
+ * LD).  The step itself is _newton.h, compiled twice: for AVX2 with FMA (four doubles a
+ * vector) and for any machine (two); the module picks one when it is loaded (NEWTON). */
+enum { WIDTH = 4 };  /* the columns' padding: a multiple of every build's vector (_newton.h) */
+
+static int64_t padded(int64_t n) { return (n + WIDTH - 1) / WIDTH * WIDTH; }
+
 typedef struct {
-    double *jr, *ji, *br, *bi, *axr, *axi, *pr, *pi;
+    double *mr, *mi;  /* (r + 4, LD): T, the border column, the three right-hand sides */
+    double *yr, *yi;  /* (J, LD): A_j x */
+    double *pr, *pi;  /* (4, LD): sum_j coef_cj A_j x */
+    double *lr, *li;  /* (LD): the multipliers of an elimination step */
+    cplx *pivot;      /* (r + 1): the pivots' inverses */
 } work_t;
 
-static int work_init(work_t *ws, int64_t r, int64_t nj) {
-    const int64_t n = r + 1;
-    /* real and imaginary parts apart, so that the elimination's loops are plain real
-     * multiply-adds over rows, which the compiler vectorises */
-    ws->jr = malloc(sizeof(double) * (size_t)(2 * n * n + 6 * n + 2 * (nj + 4) * r));
-    if (!ws->jr) return 0;
-    ws->ji = ws->jr + n * n;
-    ws->br = ws->ji + n * n, ws->bi = ws->br + 3 * n;      /* (3, n): the right-hand sides */
-    ws->axr = ws->bi + 3 * n, ws->axi = ws->axr + nj * r;  /* (J, r): A_j x */
-    ws->pr = ws->axi + nj * r, ws->pi = ws->pr + 4 * r;    /* (4, r): sum_j coef_cj A_j x */
-    return 1;
+static void work_free(work_t *ws) {
+    free(ws->mr);
+    free(ws->pivot);
 }
 
-static int bordered(const work_t *ws, int64_t r, int64_t nj, const double *a,
-                    const double *w2, double g, const cplx *coef, cplx p, double w,
-                    double floor, const cplx *x, const cplx *x0h, cplx *step, cplx *slope) {
-    const int64_t n = r + 1;
-    double *jr = ws->jr, *ji = ws->ji, *br = ws->br, *bi = ws->bi;
-    double *axr = ws->axr, *axi = ws->axi, *pr = ws->pr, *pi = ws->pi;
-    /* d(T x)/d(Im p) through w = Im p: zero while the root is static */
-    const double moving = fabs(cimag(p)) > floor ? (cimag(p) > 0 ? 1.0 : -1.0) : 0.0;
-    for (int64_t j = 0; j < nj; j++)
-        for (int64_t i = 0; i < r; i++) {
-            const double *row = a + (j * r + i) * r;
-            double re = 0.0, im = 0.0;
-            for (int64_t k = 0; k < r; k++) {
-                re += row[k] * creal(x[k]);
-                im += row[k] * cimag(x[k]);
-            }
-            axr[j * r + i] = re, axi[j * r + i] = im;
-        }
-    for (int64_t c = 0; c < 4; c++) {
-        double *qr = pr + c * r, *qi = pi + c * r;
-        for (int64_t i = 0; i < r; i++) qr[i] = qi[i] = 0.0;
-        for (int64_t j = 0; j < nj; j++) {
-            const double cr = creal(coef[c * nj + j]), ci = cimag(coef[c * nj + j]);
-            const double *ur = axr + j * r, *ui = axi + j * r;
-            for (int64_t i = 0; i < r; i++) {
-                qr[i] += cr * ur[i] - ci * ui[i];
-                qi[i] += cr * ui[i] + ci * ur[i];
-            }
-        }
+static int work_init(work_t *ws, int64_t r, int64_t nj) {
+    const int64_t n = r + 1, ld = padded(n);
+    const size_t doubles = (size_t)(ld * (2 * (n + 3) + 2 * nj + 8 + 2));
+    void *block = NULL;
+    ws->pivot = malloc(sizeof(cplx) * (size_t)n);
+    if (posix_memalign(&block, 8 * WIDTH, sizeof(double) * doubles) != 0 || !ws->pivot) {
+        free(block), free(ws->pivot);
+        ws->mr = NULL, ws->pivot = NULL;
+        return 0;
     }
-    /* T = p^2 I + (1 + g_s p / w) W^2 - sum_j psi_j A_j (Eq. T8.3) */
-    for (int64_t i = 0; i < r; i++) {
-        double *rr = jr + i * n, *ri = ji + i * n;
-        for (int64_t k = 0; k < r; k++) rr[k] = ri[k] = 0.0;
-        for (int64_t j = 0; j < nj; j++) {
-            const double cr = creal(coef[j]), ci = cimag(coef[j]);
-            const double *row = a + (j * r + i) * r;
-            for (int64_t k = 0; k < r; k++) {
-                rr[k] -= cr * row[k];
-                ri[k] -= ci * row[k];
-            }
-        }
-    }
-    const cplx pp = mul(p, p), q = p / w, gq = g * q;
-    cplx norm = 1.0;
-    for (int64_t i = 0; i < r; i++) {
-        const cplx diag = (1.0 + gq) * w2[i], xi = x[i];
-        jr[i * n + i] += creal(pp + diag), ji[i * n + i] += cimag(pp + diag);
-        const cplx border = mul(2.0 * p + g / w * w2[i], xi) - CMPLX(pr[r + i], pi[r + i]);
-        jr[i * n + r] = creal(border), ji[i * n + r] = cimag(border);
-        jr[r * n + i] = creal(x0h[i]), ji[r * n + i] = cimag(x0h[i]);
-        const cplx f = CMPLX(pr[i], pi[i]) - mul(pp + diag, xi);
-        const cplx dw = (mul(-(gq / w) * w2[i], xi) - CMPLX(pr[2 * r + i], pi[2 * r + i]))
-                        * moving;
-        br[i] = creal(f), bi[i] = cimag(f);
-        br[n + i] = creal(dw), bi[n + i] = cimag(dw);
-        br[2 * n + i] = pr[3 * r + i], bi[2 * n + i] = pi[3 * r + i];
-        norm -= mul(x0h[i], xi);
-    }
-    jr[r * n + r] = ji[r * n + r] = 0.0;
-    br[r] = creal(norm), bi[r] = cimag(norm);
-    br[n + r] = bi[n + r] = br[2 * n + r] = bi[2 * n + r] = 0.0;
-    /* LU with partial pivoting, the right-hand sides eliminated alongside; the
-     * diagonal keeps the pivots' inverses for the back substitution */
-    for (int64_t k = 0; k < n; k++) {
-        int64_t piv = k;
-        double best = fabs(jr[k * n + k]) + fabs(ji[k * n + k]);
-        for (int64_t i = k + 1; i < n; i++) {
-            const double size = fabs(jr[i * n + k]) + fabs(ji[i * n + k]);
-            if (size > best) best = size, piv = i;
-        }
-        if (best == 0.0) return 0;
-        if (piv != k) {
-            for (int64_t c = k; c < n; c++) {
-                double t = jr[k * n + c];
-                jr[k * n + c] = jr[piv * n + c], jr[piv * n + c] = t;
-                t = ji[k * n + c];
-                ji[k * n + c] = ji[piv * n + c], ji[piv * n + c] = t;
-            }
-            for (int64_t c = 0; c < 3; c++) {
-                double t = br[c * n + k];
-                br[c * n + k] = br[c * n + piv], br[c * n + piv] = t;
-                t = bi[c * n + k];
-                bi[c * n + k] = bi[c * n + piv], bi[c * n + piv] = t;
-            }
-        }
-        const cplx inv = inverse(CMPLX(jr[k * n + k], ji[k * n + k]));
-        jr[k * n + k] = creal(inv), ji[k * n + k] = cimag(inv);
-        const double *ur = jr + k * n, *ui = ji + k * n;
-        for (int64_t i = k + 1; i < n; i++) {
-            const cplx f = mul(CMPLX(jr[i * n + k], ji[i * n + k]), inv);
-            const double fr = creal(f), fi = cimag(f);
-            double *vr = jr + i * n, *vi = ji + i * n;
-            for (int64_t c = k + 1; c < n; c++) {
-                vr[c] -= fr * ur[c] - fi * ui[c];
-                vi[c] -= fr * ui[c] + fi * ur[c];
-            }
-            for (int64_t c = 0; c < 3; c++) {
-                const double sr = br[c * n + k], si = bi[c * n + k];
-                br[c * n + i] -= fr * sr - fi * si;
-                bi[c * n + i] -= fr * si + fi * sr;
-            }
-        }
-    }
-    for (int64_t c = 0; c < 3; c++) {
-        double *sr = br + c * n, *si = bi + c * n;
-        for (int64_t i = n - 1; i >= 0; i--) {
-            double re = sr[i], im = si[i];
-            const double *ur = jr + i * n, *ui = ji + i * n;
-            for (int64_t k = i + 1; k < n; k++) {
-                re -= ur[k] * sr[k] - ui[k] * si[k];
-                im -= ur[k] * si[k] + ui[k] * sr[k];
-            }
-            sr[i] = re * ur[i] - im * ui[i];
-            si[i] = re * ui[i] + im * ur[i];
-        }
-    }
-    /* the p-k condition: Im of the border's unknown carries the change of w */
-    const double lift = 1.0 + bi[n + r];
-    const double s0 = bi[r] / lift, s2 = bi[2 * n + r] / lift;
-    for (int64_t i = 0; i < n; i++) {
-        step[i] = CMPLX(br[i] - s0 * br[n + i], bi[i] - s0 * bi[n + i]);
-        slope[i] = CMPLX(br[2 * n + i] - s2 * br[n + i], bi[2 * n + i] - s2 * bi[n + i]);
-    }
+    ws->mr = block;
+    for (size_t i = 0; i < doubles; i++) ws->mr[i] = 0.0;
+    ws->mi = ws->mr + (n + 3) * ld;
+    ws->yr = ws->mi + (n + 3) * ld, ws->yi = ws->yr + nj * ld;
+    ws->pr = ws->yi + nj * ld, ws->pi = ws->pr + 4 * ld;
+    ws->lr = ws->pi + 4 * ld, ws->li = ws->lr + ld;
     return 1;
 }
 
 /* ------------------------------------------------------------------ one root
- * Newton's method for one root (flutter_solver._Stack.solve), root of model `lane` at speed
- * v from the guess p, x: x0 = x / |x|^2 is the first iterate and the normalisation's row,
- * x0^H x = 1 (which the guess meets when |x| = 1, as the march's nearly do); the
- * iteration ends when the last correction of p is below tol relative, or below loose
- * (sqrt(QUADRATIC tol)), or when the next one, estimated by quadratic convergence from the
- * last two (rel^3 / last^2), is below NEXT tol; at most `iterations`; a root whose
- * correction is not finite has failed.  Then, as D and E are real, a root below the real
- * axis is replaced by its conjugate (the same physical root: every root on the upper
- * half-plane, so that two trackers on one root are seen), a root within ON_AXIS |p| of the
- * axis is put on it (and its tangent made real), and x, dx are scaled to |x| = 1.  p, x
- * become the root and its vector, dp, dx its tangent in V; returns whether it converged
- * and adds the bordered systems solved to *systems. */
+ * The constants of the iteration and the march (flutter_solver, in this order), the stack
+ * of models, and one root's work space; the iteration itself is _newton.h's solve_root. */
 enum { K_MIN, QUADRATIC, NEXT, ON_AXIS, STATIC_ROOT, TIGHT_DAMPING_RATIO, K_QUASI_STATIC,
        FIRST_STEP, MAX_MARCH_POINTS, CONSTANTS };
 
@@ -312,7 +203,7 @@ typedef struct {
 } root_work_t;
 
 static void root_work_free(root_work_t *rw) {
-    free(rw->ws.jr);
+    work_free(&rw->ws);
     free(rw->step);
 }
 
@@ -332,47 +223,32 @@ static double norm2(const cplx *x, int64_t r) {
     return s;
 }
 
-static int solve_root(const stack_t *st, root_work_t *rw, int64_t lane, double v, double tol,
-                      int64_t iterations, cplx *p_io, cplx *x, cplx *dp_out, cplx *dx,
-                      int64_t *systems) {
-    const int64_t r = st->r, nj = st->nj, n = r + 1;
-    const double *c = st->c;
-    const double kappa = st->b[lane] / (v * st->cos[lane]);  /* k = kappa w */
-    const double floor = c[K_MIN] / kappa, loose = fmax(tol, sqrt(c[QUADRATIC] * tol));
-    const double scale = norm2(x, r);
-    for (int64_t i = 0; i < r; i++) x[i] /= scale, rw->x0h[i] = conj(x[i]), dx[i] = 0.0;
-    cplx p = *p_io, dp = 0.0;
-    double last = 0.0;  /* the last relative correction of p (none yet) */
-    int done = 0;
-    for (int64_t it = 0; it < iterations; it++) {
-        ++*systems;
-        const double w = fmax(fabs(cimag(p)), floor);
-        const int64_t piece = psi(&st->kern, lane, p, w, v, kappa * w, rw->coef);
-        const double *a = st->terms + (lane * st->pieces + piece) * nj * r * r;
-        if (!bordered(&rw->ws, r, nj, a, st->w2 + lane * r, st->g_s[lane], rw->coef, p, w,
-                      floor, x, rw->x0h, rw->step, rw->slope))
-            for (int64_t i = 0; i < n; i++) rw->step[i] = rw->slope[i] = NAN;
-        for (int64_t i = 0; i < r; i++) x[i] += rw->step[i], dx[i] = rw->slope[i];
-        p += rw->step[r];
-        dp = rw->slope[r];
-        const double rel = cabs(rw->step[r]) / fmax(cabs(p), floor);
-        if (rel <= loose || rel * rel * rel <= c[NEXT] * tol * last * last) {
-            done = 1;
-            break;
-        }
-        last = rel;
-        if (!isfinite(rel)) break;
-    }
-    if (cimag(p) < 0) {
-        p = conj(p), dp = conj(dp);
-        for (int64_t i = 0; i < r; i++) x[i] = conj(x[i]), dx[i] = conj(dx[i]);
-    }
-    if (fabs(cimag(p)) <= c[ON_AXIS] * cabs(p)) p = creal(p), dp = creal(dp);
-    const double size = sqrt(norm2(x, r));
-    for (int64_t i = 0; i < r; i++) x[i] /= size, dx[i] /= size;
-    *p_io = p, *dp_out = dp;
-    return done;
-}
+/* ------------------------------------------------------------------ the builds
+ * The Newton step and iteration (_newton.h) for AVX2 with FMA where gcc can build it, and
+ * for any machine; solve_root is the one this machine runs (chosen in PyInit__pk; `use`
+ * switches, for the tests and the bench). */
+#define VEC_DOUBLES 2
+#define NEWTON(name) name##_any
+#include "_newton.h"
+#undef NEWTON
+#undef VEC_DOUBLES
+
+typedef int (*solve_root_t)(const stack_t *, root_work_t *, int64_t, double, double, int64_t,
+                            cplx *, cplx *, cplx *, cplx *, int64_t *);
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define HAVE_AVX2 1
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#define VEC_DOUBLES 4
+#define NEWTON(name) name##_avx2
+#include "_newton.h"
+#undef NEWTON
+#undef VEC_DOUBLES
+#pragma GCC pop_options
+#endif
+
+static solve_root_t solve_root = solve_root_any;
 
 /* ------------------------------------------------------------------ the march
  * flutter_solver._march for one lane (a case's speed march; the lanes are independent):
@@ -428,8 +304,7 @@ static int steers(const stack_t *st, int64_t lane, cplx p, double v) {
 static double mac(const cplx *a, const cplx *b, int64_t r) {
     cplx s = 0.0;
     for (int64_t i = 0; i < r; i++) s += mul(conj(a[i]), b[i]);
-    const double m = cabs(s);
-    return m * m;
+    return abs2(s);
 }
 
 /* flutter_solver's _coincident: does another root sit on root i (|p_i - p_j| <= 1e-6 |p_i|,
@@ -439,8 +314,9 @@ static void coincident(const cplx *p, const cplx *vec, const uint8_t *left,
                        const uint8_t *twin_in, int64_t r, uint8_t *coin, uint8_t *twin) {
     for (int64_t i = 0; i < r; i++) {
         coin[i] = twin[i] = 0;
+        const double near = 1e-12 * abs2(p[i]);  /* squared: no hypot for each of r^2 pairs */
         for (int64_t j = 0; j < r; j++) {
-            if (j == i || !(cabs(p[i] - p[j]) <= 1e-6 * cabs(p[i])) ||
+            if (j == i || !(abs2(p[i] - p[j]) <= near) ||
                 !(mac(vec + i * r, vec + j * r, r) > 0.99))
                 continue;
             if ((left[i] && left[j]) || (twin_in[i] && twin_in[j]))
@@ -695,7 +571,7 @@ static int stack_parse(PyObject *args, stack_t *st, Py_buffer *b) {
     const Py_ssize_t d = sizeof(double), models = b[5].len / d;
     st->r = r, st->pieces = pieces, st->models = models, st->nj = terms_of(family);
     if (kernel_args(family, &b[0], &b[1], &st->kern) &&
-        sized(&b[2], models * pieces * st->nj * r * r * d, 0, "terms") &&
+        sized(&b[2], models * pieces * st->nj * r * padded(r + 1) * d, 0, "terms") &&
         sized(&b[3], models * r * d, 0, "w2") && sized(&b[4], models * d, 0, "g_s") &&
         sized(&b[6], models * d, 0, "cos") && sized(&b[7], models * r * d, 0, "omega0") &&
         sized(&b[8], CONSTANTS * d, 0, "constants") &&
@@ -838,6 +714,36 @@ static PyObject *py_march(PyObject *self, PyObject *args) {
     return out;
 }
 
+/* use(build=None): the build of the Newton iteration in use ("avx2" or "any"), after
+ * switching to `build` if given (the tests compare the builds; both give one answer to
+ * roundoff). */
+static int avx2_runs(void) {
+#ifdef HAVE_AVX2
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+    return 0;
+#endif
+}
+
+static PyObject *py_use(PyObject *self, PyObject *args) {
+    (void)self;
+    const char *build = NULL;
+    if (!PyArg_ParseTuple(args, "|z", &build)) return NULL;
+    if (build && strcmp(build, "any") == 0) {
+        solve_root = solve_root_any;
+    } else if (build && strcmp(build, "avx2") == 0 && avx2_runs()) {
+#ifdef HAVE_AVX2
+        solve_root = solve_root_avx2;
+#endif
+    } else if (build) {
+        PyErr_Format(PyExc_ValueError, "build %s: not one of this machine's (%s)", build,
+                     avx2_runs() ? "avx2, any" : "any");
+        return NULL;
+    }
+    return PyUnicode_FromString(solve_root == solve_root_any ? "any" : "avx2");
+}
+
 /* hidden(x0, x1, x2, y0, y1, y2): the step control's parabola test (for the tests). */
 static PyObject *py_hidden(PyObject *self, PyObject *args) {
     (void)self;
@@ -849,6 +755,7 @@ static PyObject *py_hidden(PyObject *self, PyObject *args) {
 
 static PyMethodDef methods[] = {
     {"hidden", py_hidden, METH_VARARGS, "Does a parabola hide a crossing in the step?"},
+    {"use", py_use, METH_VARARGS, "The build of the Newton iteration in use (or switch)."},
     {"kernel", py_kernel, METH_VARARGS, "psi_j of Eq. T8.3 and their derivatives."},
     {"solve", py_solve, METH_VARARGS, "The p-k Newton iteration of many roots."},
     {"march", py_march, METH_VARARGS, "The p-k speed march of many cases."},
@@ -858,15 +765,28 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_pk",
                                     "The compiled p-k Newton iteration (_pk.c).", -1,
                                     methods, NULL, NULL, NULL, NULL};
 
-/* FAMILIES: {name: (code, J)} of the kernels above (wingstore.compiled.FAMILIES). */
+/* FAMILIES: {name: (code, J)} of the kernels above (wingstore.compiled.FAMILIES); BUILDS:
+ * the builds of the Newton iteration this machine runs, the one in use first; WIDTH: the
+ * padding of the columns ("the Newton step"). */
 PyMODINIT_FUNC PyInit__pk(void) {
+#ifdef HAVE_AVX2
+    if (avx2_runs()) solve_root = solve_root_avx2;
+#endif
     PyObject *mod = PyModule_Create(&module);
+    if (!mod) return NULL;
     PyObject *families = Py_BuildValue("{s:(iL),s:(iL)}", "strip", STRIP,
                                        (long long)terms_of(STRIP), "dlm", DLM,
                                        (long long)terms_of(DLM));
-    if (!mod || !families || PyModule_AddObject(mod, "FAMILIES", families) < 0) {
-        Py_XDECREF(families);
-        Py_XDECREF(mod);
+    PyObject *builds = avx2_runs() ? Py_BuildValue("(ss)", "avx2", "any")
+                                   : Py_BuildValue("(s)", "any");
+    /* PyModule_AddObjectRef leaves the references with the caller, whatever the outcome */
+    const int ok = families && builds && PyModule_AddObjectRef(mod, "FAMILIES", families) == 0 &&
+                   PyModule_AddObjectRef(mod, "BUILDS", builds) == 0 &&
+                   PyModule_AddIntConstant(mod, "WIDTH", WIDTH) == 0;
+    Py_XDECREF(families);
+    Py_XDECREF(builds);
+    if (!ok) {
+        Py_DECREF(mod);
         return NULL;
     }
     return mod;

@@ -203,9 +203,11 @@ class UnsteadyAero:
         c = theodorsen(s.imag * b / v_n, self.kind) if v_n > 0 else np.zeros_like(s)
         return self._loads(s, speed, c)
 
-    def _loads(self, s: np.ndarray, speed: float, c: np.ndarray) -> np.ndarray:
-        """Eq. (T7.1) per unit span: coefficients (len(s), 2, 6) at s = i w, speed V, C(k) = c."""
+    def _loads(self, s: np.ndarray, speed: float | np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Eq. (T7.1) per unit span: coefficients (len(s), 2, 6) at s = i w, speed V (one,
+        or one for each s), C(k) = c."""
         rho, b, a = self.density, self.semichord, self.a
+        speed = np.broadcast_to(np.asarray(speed, dtype=float), s.shape)
         v_n, v_t = speed * self.cos, speed * self.sin
         zero = np.zeros_like(s)
         # -(downwash at 3/4 chord), h positive up: Theodorsen's Q with d/dt -> d/dt + V_t d/dy
@@ -213,9 +215,10 @@ class UnsteadyAero:
                             zero + b * (0.5 - a) * v_t, zero], axis=-1)
         acc, vel = _noncirculatory_operators(self.variant, s, v_t)
         nc = np.pi * rho * b * b
-        lift = nc * np.concatenate([-acc, v_n * vel - b * a * acc], axis=-1)
+        lift = nc * np.concatenate([-acc, v_n[:, None] * vel - b * a * acc], axis=-1)
         moment = nc * np.concatenate(
-            [-b * a * acc, -v_n * b * (0.5 - a) * vel - b * b * (0.125 + a * a) * acc], axis=-1)
+            [-b * a * acc, (-v_n * b * (0.5 - a))[:, None] * vel
+             - b * b * (0.125 + a * a) * acc], axis=-1)
         if self.variant == "bcg":
             # BCG's pitch-rate downwash (theta-dot + V_t theta') in the midchord moment
             # -P (b/2) V_n W1, which its lift's V_n theta-dot (d/dt of V_n theta) lacks
@@ -236,19 +239,18 @@ class UnsteadyAero:
         B d/dt, and each V_t comes with one d/dx2) and affine in C with no C s^2 term, so
         the five real coefficient arrays are read off :meth:`_loads` at (s, V, C) in
         {0, 1}; any strip-theory variant of ``_noncirculatory_operators`` of that form is
-        assembled here without further code.  Checked at one complex point.
+        assembled here without further code.  Checked at one complex point (the last).
         """
-        def at(s: float, v: float, c: float) -> np.ndarray:
-            return self._loads(np.array([complex(s)]), v, np.array([complex(c)]))[0]
-
-        a_ss, a_vv = at(1, 0, 0), at(0, 1, 0)
-        a_sv = at(1, 1, 0) - a_ss - a_vv
-        b_vv = at(0, 1, 1) - a_vv
-        b_sv = at(1, 1, 1) - at(1, 1, 0) - b_vv
-        coef = np.array([a_ss, a_sv, a_vv, b_sv, b_vv])
         s, v, c = 0.3 + 0.7j, 1.7, 0.4 - 0.2j
+        points = np.array([(1, 0, 0), (0, 1, 0), (1, 1, 0), (0, 1, 1), (1, 1, 1), (s, v, c)])
+        a_ss, a_vv, a_sv0, b_vv1, b_sv1, want = self._loads(points[:, 0], points[:, 1].real,
+                                                           points[:, 2])
+        a_sv = a_sv0 - a_ss - a_vv
+        b_vv = b_vv1 - a_vv
+        b_sv = b_sv1 - a_sv0 - b_vv
+        coef = np.array([a_ss, a_sv, a_vv, b_sv, b_vv])
         probe = np.array([s * s, s * v, v * v, c * s * v, c * v * v]) @ coef.reshape(5, 12)
-        want = self._loads(np.array([s]), v, np.array([c]))[0].reshape(12)
+        want = want.reshape(12)
         if np.abs(coef.imag).max() > 0 or not np.allclose(probe, want, rtol=1e-12, atol=0):
             raise ValueError(f"strip theory {self.variant!r}: loads are not of the form "
                              "of Eq. (T8.2)")

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-_SOURCE = Path(__file__).with_name("_pk.c")
+_SOURCES = [Path(__file__).with_name(name) for name in ("_pk.c", "_newton.h")]
 _REBUILD = "install the package again: make .venv/.installed-stamp, or pip install -e ."
 
 try:
@@ -20,13 +20,20 @@ try:
 except ImportError as error:
     raise ImportError(f"wingstore: error: the compiled part of the flutter solver is not "
                       f"built ({error}); {_REBUILD}") from None
-if _SOURCE.exists() and _SOURCE.stat().st_mtime > Path(_pk.__file__).stat().st_mtime:
-    raise ImportError(f"wingstore: error: {_pk.__file__} is older than {_SOURCE}; {_REBUILD}")
+for _source in _SOURCES:
+    if _source.exists() and _source.stat().st_mtime > Path(_pk.__file__).stat().st_mtime:
+        raise ImportError(f"wingstore: error: {_pk.__file__} is older than {_source}; "
+                          f"{_REBUILD}")
 
-__all__ = ["Kernel", "hidden", "march", "solve"]
+__all__ = ["Kernel", "columns", "hidden", "march", "solve", "use"]
 
 #: The aerodynamic families of _pk.c's kernels: name -> (its code, its number of terms J).
 FAMILIES = _pk.FAMILIES
+#: The compiled solve's matrices are stored by columns padded to a multiple of WIDTH.
+WIDTH = _pk.WIDTH
+#: The builds of the Newton iteration this machine runs ("avx2": AVX2 with FMA; "any"),
+#: the one in use when the module is loaded first (``use`` switches).
+BUILDS = _pk.BUILDS
 
 
 @dataclass(frozen=True)
@@ -69,7 +76,18 @@ def kernel(family: str, flags: np.ndarray, params: np.ndarray) -> Kernel:
                   np.ascontiguousarray(params, dtype=float))
 
 
+#: use(build=None): the build of the Newton iteration in use, "avx2" (AVX2 with FMA, where
+#: the machine has it) or "any", after switching to ``build`` if given;
 #: solve(stack, model, v, p, x, dp, dx, done, tol, iterations): flutter_solver._Stack.solve;
 #: march(stack, start_p, start_vec, stops, until, divergence, near, stop_p, stop_ok,
 #: controlled, reached): flutter_solver._march (their arguments: _pk.c, py_solve, py_march).
-solve, march, hidden = _pk.solve, _pk.march, _pk.hidden
+solve, march, hidden, use = _pk.solve, _pk.march, _pk.hidden, _pk.use
+
+
+def columns(a: np.ndarray) -> np.ndarray:
+    """Square matrices a (..., r, r) as _pk.c's solve reads them: their columns, each
+    padded with zeros to a multiple of WIDTH longer than r (the bordered system's r + 1)."""
+    r = a.shape[-1]
+    out = np.zeros((*a.shape[:-1], -(-(r + 1) // WIDTH) * WIDTH))
+    out[..., :r] = np.swapaxes(a, -1, -2)
+    return out

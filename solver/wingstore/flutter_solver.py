@@ -17,6 +17,7 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Literal, get_args
 
 import numpy as np
@@ -176,19 +177,22 @@ class _Model:
         self.start_p = 1j * np.sqrt(w2[order])
         self.start_vec = (vec[:, order] / np.linalg.norm(vec[:, order], axis=0)).T
 
+    @cached_property
+    def _q1(self) -> np.ndarray:
+        """Re Q(w -> 0, V = 1): Q(0, V) = V^2 Q1."""
+        return self.aero.matrix(np.array([0.0]), 1.0)[0].real
+
     def quasi_steady_divergence(self) -> float | None:
         """Lowest speed at which K - Re Q(w -> 0, V) is singular (divergence of the dynamic
         system): Q(0, V) = V^2 Q1, so K y = V^2 Q1 y is a generalized eigenproblem."""
-        q1 = self.aero.matrix(np.array([0.0]), 1.0)[0].real
-        mu = scipy.linalg.eigvals(q1, self.stiff)
+        mu = scipy.linalg.eigvals(self._q1, self.stiff)
         scale = np.abs(mu).max()
         real = mu.real[(np.abs(mu.imag) <= 1e-9 * scale) & (mu.real > 1e-10 * scale)]
         return float(1.0 / math.sqrt(real.max())) if real.size else None
 
     def static_mode(self, speed: float) -> np.ndarray:
         """The null vector of K - Re Q(0, V) nearest singular at ``speed`` (modal)."""
-        _, _, vh = np.linalg.svd(self.stiff - speed**2 * self.aero.matrix(
-            np.array([0.0]), 1.0)[0].real)
+        _, _, vh = np.linalg.svd(self.stiff - speed**2 * self._q1)
         return vh[-1].conj()
 
     def bending_share(self, x: np.ndarray) -> float:
@@ -200,14 +204,15 @@ class _Model:
 def _stack_args(kernel: compiled.Kernel, pieces: np.ndarray, w2: np.ndarray, g_s: np.ndarray,
                 b: np.ndarray, cos: np.ndarray, omega0: np.ndarray) -> tuple:
     """Models as _pk.c reads them (``stack_parse``): their family's kernel, the matrices
-    A_j of each piece of k (P, S, J, r, r; piece i of model l at l S + i), modal
+    A_j of each piece of k (P, S, J, r, r; piece i of model l at l S + i; passed as
+    their padded columns, compiled.columns), modal
     stiffness w2 and natural frequencies omega0 (P, r), structural damping g_s, semichord
     b and cos of the sweep (P,), then the solver's constants in the order of _pk.c's
     enum."""
     models, s, j, r, _ = pieces.shape
     f8 = np.float64
     return (r, s, kernel.code, kernel.flags, kernel.params,
-            np.ascontiguousarray(pieces.reshape(models * s, j, r, r), dtype=f8),
+            compiled.columns(pieces.reshape(models * s, j, r, r)),
             *(np.ascontiguousarray(a, dtype=f8) for a in (w2, g_s, b, cos, omega0)),
             np.array([K_MIN, QUADRATIC, NEXT, ON_AXIS, STATIC_ROOT, TIGHT_DAMPING_RATIO,
                       K_QUASI_STATIC, FIRST_STEP, MAX_MARCH_POINTS], dtype=f8))

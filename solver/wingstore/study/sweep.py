@@ -67,7 +67,7 @@ def _source_digest() -> str:
     but the reporting (figures and the report read results, they do not make them)."""
     root = Path(__file__).resolve().parents[1]
     sha = hashlib.sha256(__version__.encode())
-    for path in sorted([*root.rglob("*.py"), *root.rglob("*.c")]):
+    for path in sorted([*root.rglob("*.py"), *root.rglob("*.c"), *root.rglob("*.h")]):
         if "report" not in path.relative_to(root).parts:
             sha.update(path.relative_to(root).as_posix().encode() + path.read_bytes())
     return sha.hexdigest()
