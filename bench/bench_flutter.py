@@ -115,9 +115,9 @@ def rows(v_flutter: float) -> dict[str, tuple[dict[str, Any], Callable[[wingstor
 
 # ------------------------------------------------------------------ LAPACK baseline
 #: The LAPACK-backed functions the solver calls, by module attribute.
-LAPACK = [(np.linalg, "solve"), (np.linalg, "svd"), (scipy.linalg, "eigh"),
-          (scipy.linalg, "eigvals"), (scipy.linalg, "cholesky"),
-          (scipy.linalg, "solve_triangular")]
+LAPACK = [(np.linalg, "solve"), (np.linalg, "svd"), (np.linalg, "eigvals"),
+          (scipy.linalg, "eigh"), (scipy.linalg.lapack, "dsygvd"), (scipy.linalg, "eigvals"),
+          (scipy.linalg, "cholesky"), (scipy.linalg, "solve_triangular")]
 
 
 #: The compiled p-k solver (_pk.c): its march and its refinement's solves.  The bordered
@@ -198,7 +198,7 @@ def replay_inputs(calls: list[tuple[str, list[tuple], dict]]
 
     out = []
     for name, args, kwargs in (c for c in calls if c[0] != "newton"):
-        spd = name in ("eigh", "cholesky")
+        spd = name in ("eigh", "dsygvd", "cholesky")
         inputs = tuple(array(shape, dtype, spd and i < 2) if len(shape) >= 2
                        else rng.standard_normal(shape)
                        for i, (shape, dtype) in enumerate(args))

@@ -8,9 +8,10 @@ only; aerodynamic loads on the stores are neglected, as in the paper's results.
 
 from __future__ import annotations
 
+import functools
 import math
 from functools import cached_property
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 import scipy.special
@@ -156,6 +157,74 @@ def _noncirculatory_operators(variant: str, s: np.ndarray, v_t: float):
     return np.stack(acc, axis=-1), np.stack(vel, axis=-1)
 
 
+class _Strip(NamedTuple):
+    """What strip theory's loads per unit span depend on (Eq. T7.1): the air density, the
+    semichord b, the elastic axis a (in b, aft of mid-chord), cos and sin of the sweep, and
+    the variant of the noncirculatory terms."""
+
+    density: float
+    semichord: float
+    a: float
+    cos: float
+    sin: float
+    variant: str
+
+
+def _strip_loads(strip: _Strip, s: np.ndarray, speed: float | np.ndarray, c: np.ndarray
+                 ) -> np.ndarray:
+    """Eq. (T7.1) per unit span: coefficients (len(s), 2, 6) of L and M on h, h', h'',
+    theta, theta', theta'' at s = i w, speed V (one, or one for each s), C(k) = c."""
+    rho, b, a = strip.density, strip.semichord, strip.a
+    speed = np.broadcast_to(np.asarray(speed, dtype=float), s.shape)
+    v_n, v_t = speed * strip.cos, speed * strip.sin
+    zero = np.zeros_like(s)
+    # -(downwash at 3/4 chord), h positive up: Theodorsen's Q with d/dt -> d/dt + V_t d/dy
+    bracket = np.stack([-s, zero - v_t, zero, v_n + b * (0.5 - a) * s,
+                        zero + b * (0.5 - a) * v_t, zero], axis=-1)
+    acc, vel = _noncirculatory_operators(strip.variant, s, v_t)
+    nc = np.pi * rho * b * b
+    lift = nc * np.concatenate([-acc, v_n[:, None] * vel - b * a * acc], axis=-1)
+    moment = nc * np.concatenate(
+        [-b * a * acc, (-v_n * b * (0.5 - a))[:, None] * vel
+         - b * b * (0.125 + a * a) * acc], axis=-1)
+    if strip.variant == "bcg":
+        # BCG's pitch-rate downwash (theta-dot + V_t theta') in the midchord moment
+        # -P (b/2) V_n W1, which its lift's V_n theta-dot (d/dt of V_n theta) lacks
+        # (docs/theory.md Eq. T7.2; Yates' LAR-10199, integral twent2)
+        moment[:, 4] -= nc * b * 0.5 * v_n * v_t
+    circ = (2.0 * np.pi * rho * v_n * b * c)[:, None] * bracket
+    return np.stack([lift + circ, moment + b * (a + 0.5) * circ], axis=1)
+
+
+@functools.lru_cache(maxsize=256)
+def _term_coefficients(strip: _Strip) -> np.ndarray:
+    """The real coefficients (5, 12) of each term of Eq. T8.2 in the loads of
+    :func:`_strip_loads` (the cases of one planform and flow share them).
+
+    Every load of Eq. (T7.1) is homogeneous of degree 2 in (s, V) (A replaces d2/dt2,
+    B d/dt, and each V_t comes with one d/dx2) and affine in C with no C s^2 term, so
+    the five real coefficient arrays are read off the loads at (s, V, C) in {0, 1}; any
+    strip-theory variant of ``_noncirculatory_operators`` of that form is assembled
+    here without further code.  Checked at one complex point (the last).
+    """
+    s, v, c = 0.3 + 0.7j, 1.7, 0.4 - 0.2j
+    points = np.array([(1, 0, 0), (0, 1, 0), (1, 1, 0), (0, 1, 1), (1, 1, 1), (s, v, c)])
+    a_ss, a_vv, a_sv0, b_vv1, b_sv1, want = _strip_loads(strip, points[:, 0],
+                                                         points[:, 1].real, points[:, 2])
+    a_sv = a_sv0 - a_ss - a_vv
+    b_vv = b_vv1 - a_vv
+    b_sv = b_sv1 - a_sv0 - b_vv
+    coef = np.array([a_ss, a_sv, a_vv, b_sv, b_vv]).reshape(5, 12)
+    probe = np.array([s * s, s * v, v * v, c * s * v, c * v * v]) @ coef
+    want = want.reshape(12)
+    if np.abs(coef.imag).max() > 0 or not (np.abs(probe - want) <= 1e-12 * np.abs(want)).all():
+        raise ValueError(f"strip theory {strip.variant!r}: loads are not of the form "
+                         "of Eq. (T8.2)")
+    out = coef.real.copy()
+    out.flags.writeable = False
+    return out
+
+
 class UnsteadyAero:
     """Harmonic strip-theory loads of the swept wing in a reduced basis (paper Eq. 22).
 
@@ -180,17 +249,21 @@ class UnsteadyAero:
 
     def __init__(self, gal: Galerkin, basis: np.ndarray):
         case = gal.case
-        self.density = case.flow.density
         self.semichord = case.wing.chord / 2.0
-        self.a = 2.0 * case.wing.elastic_axis - 1.0  # elastic axis aft of mid-chord, in b
         lam = math.radians(case.wing.sweep)
-        self.cos, self.sin = math.cos(lam), math.sin(lam)
+        self.cos = math.cos(lam)
         self.kind = case.aero.theodorsen
-        self.variant = case.aero.strip_theory
+        # the elastic axis aft of mid-chord, in b: 2 x_ea / c - 1
+        self._strip = _Strip(case.flow.density, self.semichord,
+                             2.0 * case.wing.elastic_axis - 1.0, self.cos, math.sin(lam),
+                             case.aero.strip_theory)
         fields, w = gal.quadrature
-        # (2, 6, r, r): span integrals of basis^T [h; theta]^T (field q) basis
-        self._blocks = np.array([[basis.T @ ((fields[a].T * w) @ fields[q]) @ basis
-                                  for q in self._FIELDS] for a in ("h", "theta")])
+        # (2, 6, r, r): span integrals of basis^T [h; theta]^T (field q) basis, in modal
+        # coordinates first (the fields at the Gauss points times the basis)
+        modal = {q: fields[q] @ basis for q in self._FIELDS}
+        left = np.stack([modal[a] * w[:, None] for a in ("h", "theta")])  # (2, P, r)
+        right = np.stack([modal[q] for q in self._FIELDS])  # (6, P, r)
+        self._blocks = np.swapaxes(left, 1, 2)[:, None] @ right[None]
 
     def coefficients(self, omega: np.ndarray, speed: float) -> np.ndarray:
         """Complex coefficients (len(omega), 2, 6) of L and M on h, h', h'', theta, theta', theta''.
@@ -206,26 +279,7 @@ class UnsteadyAero:
     def _loads(self, s: np.ndarray, speed: float | np.ndarray, c: np.ndarray) -> np.ndarray:
         """Eq. (T7.1) per unit span: coefficients (len(s), 2, 6) at s = i w, speed V (one,
         or one for each s), C(k) = c."""
-        rho, b, a = self.density, self.semichord, self.a
-        speed = np.broadcast_to(np.asarray(speed, dtype=float), s.shape)
-        v_n, v_t = speed * self.cos, speed * self.sin
-        zero = np.zeros_like(s)
-        # -(downwash at 3/4 chord), h positive up: Theodorsen's Q with d/dt -> d/dt + V_t d/dy
-        bracket = np.stack([-s, zero - v_t, zero, v_n + b * (0.5 - a) * s,
-                            zero + b * (0.5 - a) * v_t, zero], axis=-1)
-        acc, vel = _noncirculatory_operators(self.variant, s, v_t)
-        nc = np.pi * rho * b * b
-        lift = nc * np.concatenate([-acc, v_n[:, None] * vel - b * a * acc], axis=-1)
-        moment = nc * np.concatenate(
-            [-b * a * acc, (-v_n * b * (0.5 - a))[:, None] * vel
-             - b * b * (0.125 + a * a) * acc], axis=-1)
-        if self.variant == "bcg":
-            # BCG's pitch-rate downwash (theta-dot + V_t theta') in the midchord moment
-            # -P (b/2) V_n W1, which its lift's V_n theta-dot (d/dt of V_n theta) lacks
-            # (docs/theory.md Eq. T7.2; Yates' LAR-10199, integral twent2)
-            moment[:, 4] -= nc * b * 0.5 * v_n * v_t
-        circ = (2.0 * np.pi * rho * v_n * b * c)[:, None] * bracket
-        return np.stack([lift + circ, moment + b * (a + 0.5) * circ], axis=1)
+        return _strip_loads(self._strip, s, speed, c)
 
     #: The scalar functions of Eq. (T8.2), in the order of :attr:`terms`.
     TERMS = ("s^2", "s V", "V^2", "C s V", "C V^2")
@@ -233,35 +287,26 @@ class UnsteadyAero:
     @cached_property
     def terms(self) -> np.ndarray:
         """Real modal matrices A_j (5, r, r) of Q(w, V) = s^2 A_0 + s V A_1 + V^2 A_2
-        + C(k) (s V A_3 + V^2 A_4), s = i w (docs/theory.md, Eq. T8.2).
-
-        Every load of Eq. (T7.1) is homogeneous of degree 2 in (s, V) (A replaces d2/dt2,
-        B d/dt, and each V_t comes with one d/dx2) and affine in C with no C s^2 term, so
-        the five real coefficient arrays are read off :meth:`_loads` at (s, V, C) in
-        {0, 1}; any strip-theory variant of ``_noncirculatory_operators`` of that form is
-        assembled here without further code.  Checked at one complex point (the last).
-        """
-        s, v, c = 0.3 + 0.7j, 1.7, 0.4 - 0.2j
-        points = np.array([(1, 0, 0), (0, 1, 0), (1, 1, 0), (0, 1, 1), (1, 1, 1), (s, v, c)])
-        a_ss, a_vv, a_sv0, b_vv1, b_sv1, want = self._loads(points[:, 0], points[:, 1].real,
-                                                           points[:, 2])
-        a_sv = a_sv0 - a_ss - a_vv
-        b_vv = b_vv1 - a_vv
-        b_sv = b_sv1 - a_sv0 - b_vv
-        coef = np.array([a_ss, a_sv, a_vv, b_sv, b_vv])
-        probe = np.array([s * s, s * v, v * v, c * s * v, c * v * v]) @ coef.reshape(5, 12)
-        want = want.reshape(12)
-        if np.abs(coef.imag).max() > 0 or not np.allclose(probe, want, rtol=1e-12, atol=0):
-            raise ValueError(f"strip theory {self.variant!r}: loads are not of the form "
-                             "of Eq. (T8.2)")
+        + C(k) (s V A_3 + V^2 A_4), s = i w (docs/theory.md, Eq. T8.2): the loads'
+        coefficients of each term (:func:`_term_coefficients`) on the span integrals."""
         r = self._blocks.shape[-1]
-        return (coef.real.reshape(5, 12) @ self._blocks.reshape(12, r * r)).reshape(5, r, r)
+        return (_term_coefficients(self._strip) @ self._blocks.reshape(12, r * r)).reshape(
+            5, r, r)
 
     @property
     def pieces(self) -> np.ndarray:
         """:attr:`terms` as the flutter solver takes an aerodynamic model's matrices,
         (pieces of k, J, r, r): one piece, every k."""
         return self.terms[None]
+
+    def apparent_mass(self) -> np.ndarray:
+        """M_a (r, r), real, of Q = w^2 M_a at V = 0: -A_0 of Eq. T8.2 (Q = s^2 A_0 there,
+        s = i w)."""
+        return -self.terms[0]
+
+    def quasi_steady(self) -> np.ndarray:
+        """Q_1 (r, r), real, of Re Q(w -> 0, V) = V^2 Q_1: A_2 + Re C(0) A_4 of Eq. T8.2."""
+        return self.terms[2] + float(np.real(theodorsen(0.0, self.kind))) * self.terms[4]
 
     def matrix(self, omega: np.ndarray, speed: float) -> np.ndarray:
         """Generalised aerodynamic force matrices Q (len(omega), r, r): forces = Q x."""

@@ -590,6 +590,14 @@ class DLMAero:
                                np.einsum("idm,mab->idab", _IM_WEIGHTS, self.terms[m:])],
                               axis=1)
 
+    def apparent_mass(self) -> np.ndarray:
+        """M_a (r, r), real, of Q = w^2 M_a at V = 0 (:meth:`matrix`)."""
+        return self.matrix(np.array([1.0]), 0.0)[0].real
+
+    def quasi_steady(self) -> np.ndarray:
+        """Q_1 (r, r), real, of Re Q(w -> 0, V) = V^2 Q_1 (:meth:`matrix`)."""
+        return self.matrix(np.array([0.0]), 1.0)[0].real
+
     def matrix(self, omega: np.ndarray, speed: float) -> np.ndarray:
         """Generalised aerodynamic force matrices Q (len(omega), r, r): forces = Q x.
         At V = 0 only the apparent mass remains (the limit of Eq. T7b.5)."""

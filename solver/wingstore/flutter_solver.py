@@ -21,14 +21,13 @@ from functools import cached_property
 from typing import Literal, get_args
 
 import numpy as np
-import scipy.linalg
 
 from . import compiled
 from .aero import UnsteadyAero, aerodynamics
 from .case import DEFAULT_MAX_SPEED, Case, CaseError, load_case
 from .static import divergence
 from .structure import Galerkin
-from .vibration import character, galerkin_modes
+from .vibration import character, eigh, label_modes, natural_modes
 
 __all__ = ["DEFAULT_MAX_SPEED", "VG", "Crossing", "DivergenceKind", "Flutter", "flutter",
            "flutter_batch", "vg", "vg_batch"]
@@ -147,13 +146,12 @@ class _Model:
     def __init__(self, case: Case):
         self.case = case
         gal = Galerkin(case)
-        nat = galerkin_modes(gal)
-        self.labels = nat.labels
+        self.omega0, vectors, share = natural_modes(gal)
+        self.labels = label_modes(share)
         # bending strain energy in modal coordinates (the modal stiffness is omega0^2)
-        self.bending = nat.vectors.T @ gal.bending_stiffness @ nat.vectors
-        self.omega0 = 2.0 * np.pi * nat.frequencies_hz
+        self.bending = vectors.T @ gal.bending_stiffness @ vectors
         self.w2 = self.omega0**2
-        self.aero = aerodynamics(gal, nat.vectors)
+        self.aero = aerodynamics(gal, vectors)
         self.r = self.omega0.size
         self.stiff = np.diag(self.w2)  # modal stiffness; modal mass is the identity
         self.g_s = case.aero.structural_damping
@@ -161,8 +159,7 @@ class _Model:
         self.cos = math.cos(math.radians(case.wing.sweep))
         # Roots as V -> 0+: the in-vacuo modes loaded by the apparent mass of the air, which
         # does not vanish with V (docs/theory.md, section 8); the march starts from them.
-        added = self.aero.matrix(np.array([1.0]), 0.0)[0].real  # Q = w^2 M_a at V = 0
-        w2, vec = scipy.linalg.eigh(self.stiff, np.eye(self.r) + added)
+        w2, vec = eigh(self.stiff, np.eye(self.r) + self.aero.apparent_mass())
         # each start root's natural mode: its dominant one, which is the best one-to-one
         # match (largest sum of |vec|^2) unless two share one; then scipy's assignment,
         # imported only then (scipy.optimize costs a process 0.2 s)
@@ -179,13 +176,13 @@ class _Model:
 
     @cached_property
     def _q1(self) -> np.ndarray:
-        """Re Q(w -> 0, V = 1): Q(0, V) = V^2 Q1."""
-        return self.aero.matrix(np.array([0.0]), 1.0)[0].real
+        return self.aero.quasi_steady()
 
     def quasi_steady_divergence(self) -> float | None:
         """Lowest speed at which K - Re Q(w -> 0, V) is singular (divergence of the dynamic
-        system): Q(0, V) = V^2 Q1, so K y = V^2 Q1 y is a generalized eigenproblem."""
-        mu = scipy.linalg.eigvals(self._q1, self.stiff)
+        system): Q(0, V) = V^2 Q1, so K y = V^2 Q1 y, with K = W^2 diagonal the eigenvalues
+        mu = 1 / V^2 of W^-1 Q1 W^-1."""
+        mu = np.linalg.eigvals(self._q1 / np.outer(self.omega0, self.omega0))
         scale = np.abs(mu).max()
         real = mu.real[(np.abs(mu.imag) <= 1e-9 * scale) & (mu.real > 1e-10 * scale)]
         return float(1.0 / math.sqrt(real.max())) if real.size else None

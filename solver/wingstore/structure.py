@@ -210,6 +210,7 @@ class _Basis:
                        for name, t in self.orthonormal.items()}
         self.size = sum(self.counts.values())
         self._maps: dict[tuple[float, bytes], dict[str, np.ndarray]] = {}
+        self._products: dict[float, dict[tuple[str, str], np.ndarray]] = {}
         self._lock = threading.Lock()  # cases of one basis may be built in several threads
 
     def block(self, name: str) -> slice:
@@ -262,6 +263,24 @@ class _Basis:
                     del self._maps[next(iter(self._maps))]
                 self._maps[key] = self._compute_maps(eta, semispan)
             return self._maps[key]
+
+    def product(self, semispan: float, a: str, b: str) -> np.ndarray:
+        """The span integral of a^T b of quantities a and b (dx2, m) of a wing of this basis
+        and ``semispan``: what :meth:`Galerkin.integral` sums (read-only; those of the last
+        MAPS_KEPT semispans are kept)."""
+        kept = self._products.get(semispan, {})  # a dict's reads need no lock
+        if (a, b) in kept:
+            return kept[a, b]
+        fields = self.maps(self.quad_eta, semispan)
+        with self._lock:
+            if semispan not in self._products:
+                if len(self._products) >= MAPS_KEPT:
+                    del self._products[next(iter(self._products))]
+                self._products[semispan] = {}
+            kept = self._products[semispan]
+            if (a, b) not in kept:
+                kept[a, b] = _frozen((fields[a].T * (self.quad_w * semispan)) @ fields[b])
+            return kept[a, b]
 
     def _compute_maps(self, eta: np.ndarray, lsp: float) -> dict[str, np.ndarray]:
         zero = np.zeros((eta.size, self.size))
@@ -353,11 +372,11 @@ class Galerkin:
         return self.at(self.basis.quad_eta), self.basis.quad_w * self.case.wing.semispan
 
     def integral(self, pairs: list[tuple[float, str, str]]) -> np.ndarray:
-        """Sum over (coefficient, a, b) of the span integral of coefficient * a^T b."""
-        fields, w = self.quadrature
+        """Sum over (coefficient, a, b) of the span integral of coefficient * a^T b (the
+        basis's products, shared by the cases of one basis and semispan)."""
         out = np.zeros((self.size, self.size))
         for coef, a, b in pairs:
-            out += coef * (fields[a].T * w) @ fields[b]
+            out += coef * self.basis.product(self.case.wing.semispan, a, b)
         return out
 
     @cached_property

@@ -75,8 +75,8 @@ def label_modes(bending_share: np.ndarray) -> tuple[str, ...]:
 
 def bending_energy_share(gal: Galerkin, vectors: np.ndarray) -> np.ndarray:
     """Share of bending in the strain energy of each column of ``vectors``."""
-    total = np.einsum("ij,ik,kj->j", vectors, gal.stiffness, vectors)
-    bend = np.einsum("ij,ik,kj->j", vectors, gal.bending_stiffness, vectors)
+    total = (vectors * (gal.stiffness @ vectors)).sum(axis=0)
+    bend = (vectors * (gal.bending_stiffness @ vectors)).sum(axis=0)
     return np.clip(bend / total, 0.0, 1.0)
 
 
@@ -105,27 +105,43 @@ def modes(case: Case | dict, count: int | None = None) -> Modes:
     return galerkin_modes(Galerkin(load_case(case)), count)
 
 
-def galerkin_modes(gal: Galerkin, count: int | None = None) -> Modes:
-    """:func:`modes` of the case of ``gal`` in that discretisation (a solver that has
-    assembled it already)."""
-    case = gal.case
-    mu, vec = scipy.linalg.eigh(gal.mass, gal.stiffness)
+def eigh(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """scipy.linalg.eigh(a, b) of symmetric a and positive definite b, through the LAPACK
+    driver it calls (dsygvd), without its checks of the input: those cost as much again
+    as the solve at the sizes of a modal basis."""
+    w, v, info = scipy.linalg.lapack.dsygvd(a, b, itype=1, jobz="V", uplo="L")
+    if info:
+        raise np.linalg.LinAlgError(f"dsygvd: info = {info}")
+    return w, v
+
+
+def natural_modes(gal: Galerkin, count: int | None = None
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Angular frequencies (rad/s), mass-normalised vectors (size, modes) and bending
+    shares of :func:`modes` in the discretisation ``gal``, without the mode shapes."""
+    mu, vec = eigh(gal.mass, gal.stiffness)
     order = np.argsort(mu)[::-1]
     mu, vec = mu[order], vec[:, order]
     keep = mu > 1e-12 * mu[0]
     mu, vec = mu[keep], vec[:, keep]
     if count is not None:
         mu, vec = mu[:count], vec[:, :count]
-    vec = vec / np.sqrt(np.einsum("ij,ik,kj->j", vec, gal.mass, vec))
-    omega = 1.0 / np.sqrt(mu)
-    share = bending_energy_share(gal, vec)
+    vec = vec / np.sqrt((vec * (gal.mass @ vec)).sum(axis=0))
+    return 1.0 / np.sqrt(mu), vec, bending_energy_share(gal, vec)
+
+
+def galerkin_modes(gal: Galerkin, count: int | None = None) -> Modes:
+    """:func:`modes` of the case of ``gal`` in that discretisation (a solver that has
+    assembled it already)."""
+    case = gal.case
+    omega, vec, share = natural_modes(gal, count)
     q = gal.at(SHAPE_ETA)
     heave, twist = (q["h"] @ vec).T, (q["theta"] @ vec).T
     b = case.wing.chord / 2.0
     size = np.maximum(np.abs(heave).max(axis=1) / b, np.abs(twist).max(axis=1))
     pick = np.where(np.abs(heave).max(axis=1) / b >= np.abs(twist).max(axis=1),
-                    heave[np.arange(len(mu)), np.abs(heave).argmax(axis=1)] / b,
-                    twist[np.arange(len(mu)), np.abs(twist).argmax(axis=1)])
+                    heave[np.arange(len(omega)), np.abs(heave).argmax(axis=1)] / b,
+                    twist[np.arange(len(omega)), np.abs(twist).argmax(axis=1)])
     sign = np.sign(pick) / size
     return Modes(
         frequencies_hz=omega / (2.0 * np.pi),
