@@ -34,7 +34,8 @@ def _coefficients(n: int, clamp: int) -> np.ndarray:
     return out
 
 
-def trial_functions(n: int, clamp: int, eta: np.ndarray) -> np.ndarray:
+def trial_functions(n: int, clamp: int, eta: np.ndarray,
+                    vander: np.ndarray | None = None) -> np.ndarray:
     """Values of the trial functions and their eta-derivatives.
 
     Parameters
@@ -46,6 +47,9 @@ def trial_functions(n: int, clamp: int, eta: np.ndarray) -> np.ndarray:
         eta = 0, 2 value and slope zero.
     eta
         Points in [0, 1].
+    vander
+        ``numpy.polynomial.legendre.legvander(2 eta - 1, deg)`` with deg >= n + clamp - 1,
+        if the caller has it (its first columns are those of the lower degrees).
 
     Returns
     -------
@@ -61,8 +65,9 @@ def trial_functions(n: int, clamp: int, eta: np.ndarray) -> np.ndarray:
     """
     eta = np.atleast_1d(np.asarray(eta, dtype=float))
     coef = _coefficients(n, clamp)
-    vander = np.polynomial.legendre.legvander(2.0 * eta - 1.0, n + clamp - 1)
-    return np.einsum("pk,djk->dpj", vander, coef)
+    if vander is None:
+        vander = np.polynomial.legendre.legvander(2.0 * eta - 1.0, n + clamp - 1)
+    return np.einsum("pk,djk->dpj", vander[:, : n + clamp], coef)
 
 
 @lru_cache(maxsize=64)

@@ -205,7 +205,8 @@ class _Basis:
                                                 for a, b in itertools.pairwise(edges)]))
         self.quad_w = _frozen(np.concatenate([(b - a) * wt
                                               for a, b in itertools.pairwise(edges)]))
-        self.orthonormal = {name: self._orthonormalize(name) for name in self.fields}
+        raw = self._raw_trials(self.quad_eta)
+        self.orthonormal = {name: self._orthonormalize(raw[name]) for name in self.fields}
         self.counts = {name: n if t is None else t.shape[1]
                        for name, t in self.orthonormal.items()}
         self.size = sum(self.counts.values())
@@ -222,25 +223,36 @@ class _Basis:
             start += count
         raise KeyError(name)
 
-    def _raw_trial(self, name: str, eta: np.ndarray) -> np.ndarray:
-        """n integrated Legendre polynomials, the root-layer function of warping restraint
-        and the kink functions (eta - eta_s)_+^p of every store station eta_s, with two
-        eta-derivatives: (3, len(eta), count)."""
-        phi = trial_functions(self.n, self.fields[name], eta)
-        extra = _root_layer(self.layer, name, eta) + [
-            _kink(eta, at, p) for at in self.kinks
-            for p in _kink_powers(self.kirchhoff, self.warping, name)]
-        return np.concatenate([phi, *extra], axis=2) if extra else phi
+    def _raw_trials(self, eta: np.ndarray) -> dict[str, np.ndarray]:
+        """Each field's n integrated Legendre polynomials, the root-layer function of
+        warping restraint and the kink functions (eta - eta_s)_+^p of every store station
+        eta_s, with two eta-derivatives: (3, len(eta), count); the Legendre table and the
+        kink functions computed once for all fields."""
+        vander = np.polynomial.legendre.legvander(2.0 * eta - 1.0,
+                                                  self.n + max(self.fields.values()) - 1)
+        kinks: dict[tuple[float, int], np.ndarray] = {}
+        out = {}
+        for name, clamp in self.fields.items():
+            extra = _root_layer(self.layer, name, eta)
+            for at in self.kinks:
+                for p in _kink_powers(self.kirchhoff, self.warping, name):
+                    if (at, p) not in kinks:
+                        kinks[at, p] = _kink(eta, at, p)
+                    extra.append(kinks[at, p])
+            phi = trial_functions(self.n, clamp, eta, vander)
+            out[name] = np.concatenate([phi, *extra], axis=2) if extra else phi
+        return out
 
-    def _orthonormalize(self, name: str) -> np.ndarray | None:
-        """With extra functions: the map onto an orthonormal basis of the same space in the
+    def _orthonormalize(self, phi: np.ndarray) -> np.ndarray | None:
+        """With extra functions: the map of a field's functions ``phi`` at the quadrature
+        (:meth:`_raw_trials`) onto an orthonormal basis of the same space in the
         H^2 product int (f g + f' g' + f'' g'') deta, directions with less than
         ORTHONORMAL_FLOOR of the largest Gram eigenvalue dropped (a kink close to a
         polynomial).  Without: None (the Legendre basis is well conditioned as it is)."""
-        phi = self._raw_trial(name, self.quad_eta)
         if phi.shape[2] == self.n:
             return None
-        gram = np.einsum("dpi,p,dpj->ij", phi, self.quad_w, phi)
+        flat = phi.reshape(-1, phi.shape[2])  # (3 points, functions)
+        gram = (flat * np.tile(self.quad_w, 3)[:, None]).T @ flat
         lam, vec = np.linalg.eigh(gram)
         keep = lam > ORTHONORMAL_FLOOR * lam.max()
         return _frozen(vec[:, keep] / np.sqrt(lam[keep]))
@@ -248,9 +260,12 @@ class _Basis:
     def trial(self, name: str, eta: np.ndarray) -> np.ndarray:
         """Field ``name``'s trial functions and two eta-derivatives, (3, len(eta), count)
         (docs/theory.md section 4)."""
-        phi = self._raw_trial(name, np.atleast_1d(np.asarray(eta, dtype=float)))
-        t = self.orthonormal[name]
-        return phi if t is None else phi @ t
+        return self._trials(np.atleast_1d(np.asarray(eta, dtype=float)))[name]
+
+    def _trials(self, eta: np.ndarray) -> dict[str, np.ndarray]:
+        """:meth:`trial` of every field at eta."""
+        return {name: phi if (t := self.orthonormal[name]) is None else phi @ t
+                for name, phi in self._raw_trials(eta).items()}
 
     def maps(self, eta: np.ndarray, semispan: float) -> dict[str, np.ndarray]:
         """:meth:`Galerkin.at` of a wing of this basis and ``semispan`` (read-only; the
@@ -285,8 +300,7 @@ class _Basis:
     def _compute_maps(self, eta: np.ndarray, lsp: float) -> dict[str, np.ndarray]:
         zero = np.zeros((eta.size, self.size))
         out = {q: zero.copy() for q in QUANTITIES}
-        for name in self.fields:
-            phi = self.trial(name, eta)
+        for name, phi in self._trials(eta).items():
             scale = {"h": lsp, "g": 1.0 / lsp}.get(name, 1.0)
             sl = self.block(name)
             value, slope, curvature = (scale * phi[d] / lsp**d for d in range(3))
