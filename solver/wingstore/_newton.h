@@ -47,14 +47,15 @@ static inline __attribute__((always_inline)) int NEWTON(bordered)(
     }
     for (int64_t c = 0; c < 4; c++) {
         vec *qr = NEWTON(column)(ws->pr, c, ld), *qi = NEWTON(column)(ws->pi, c, ld);
-        for (int64_t v = 0; v < vs; v++) qr[v] = qi[v] = (vec){0.0};
-        for (int64_t j = 0; j < nj; j++) {
-            const double cr = creal(coef[c * nj + j]), ci = cimag(coef[c * nj + j]);
-            const vec *ur = NEWTON(column)(ws->yr, j, ld), *ui = NEWTON(column)(ws->yi, j, ld);
-            for (int64_t v = 0; v < vs; v++) {
-                qr[v] += cr * ur[v] - ci * ui[v];
-                qi[v] += cr * ui[v] + ci * ur[v];
+        for (int64_t v = 0; v < vs; v++) {
+            vec sr = {0.0}, si = {0.0};
+            for (int64_t j = 0; j < nj; j++) {
+                const double cr = creal(coef[c * nj + j]), ci = cimag(coef[c * nj + j]);
+                const vec ur = NEWTON(column)(ws->yr, j, ld)[v];
+                const vec ui = NEWTON(column)(ws->yi, j, ld)[v];
+                sr += cr * ur - ci * ui, si += cr * ui + ci * ur;
             }
+            qr[v] = sr, qi[v] = si;
         }
     }
     /* T = p^2 I + (1 + g_s p / w) W^2 - sum_j psi_j A_j; column r the border, row r the

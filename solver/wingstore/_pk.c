@@ -255,7 +255,8 @@ static solve_root_t solve_root = solve_root_any;
  * every root followed from its start (p, vector) through the speeds `stops` (ascending),
  * ending at the first march point at or past `until`.  Each step predicts the roots from
  * the last two march points (cubic Hermite in speed with the solver's tangents; a root on
- * the real axis along its tangent) and corrects them with Newton.  The step is halved
+ * the real axis along its tangent; the vectors along their tangents, a steering root's by
+ * the Hermite too) and corrects them with Newton.  The step is halved
  * whenever a steering root (oscillatory, k > K_QUASI_STATIC, damped less than
  * TIGHT_DAMPING_RATIO) fails to converge, its vector changes much (MAC < 0.9), it jumps
  * onto the real axis, two roots land on each other (a new coincidence), or a parabola
@@ -353,8 +354,9 @@ static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cp
     const double *c = st->c, *omega0 = st->omega0 + lane * r;
     const double tol = 1e-10;
     const int64_t iterations = 30;
-    /* the last march point (cur), the one before (prev: p, d, g only) and the trial (new) */
-    const size_t cz = (size_t)(6 * r + 4 * r * r), dz = (size_t)(4 * r), bz = (size_t)(10 * r);
+    /* the last march point (cur), the one before (prev: p, d, g, the vectors and their
+     * tangents) and the trial (new) */
+    const size_t cz = (size_t)(6 * r + 6 * r * r), dz = (size_t)(4 * r), bz = (size_t)(10 * r);
     cplx *zb = calloc(cz, sizeof(cplx));
     double *db = calloc(dz, sizeof(double));
     uint8_t *bb = calloc(bz, 1);
@@ -368,6 +370,7 @@ static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cp
                   zb + 4 * r + 3 * r * r, db + r, bb + 4 * r, bb + 5 * r, bb + 6 * r,
                   bb + 7 * r};
     cplx *p_prev = zb + 4 * r + 4 * r * r, *d_prev = p_prev + r;
+    cplx *vec_prev = d_prev + r, *dvec_prev = vec_prev + r * r;
     double *g_prev = db + 2 * r, *sign_cur = db + 3 * r;
     uint8_t *conv = bb + 8 * r, *left = bb + 9 * r;
     int status = 1;
@@ -409,12 +412,37 @@ static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cp
                                : points >= 2 ? pc + u * (dc + u * (quad + (points >= 3 ? u * cubic
                                                                                       : 0.0)))
                                              : pc;
+            /* the vector along its tangent; a steering root's with the quadratic and cubic
+             * terms of the same Hermite through the last two points added, less their part
+             * along the last vector: that part only rescales and turns the vector (which
+             * the normalisation of each solve fixes anew), while Newton's first correction
+             * of p is second order in the rest (docs/theory.md section 8) */
             cplx *x = nw.vec + j * r;
-            for (int64_t i = 0; i < r; i++) x[i] = cur.vec[j * r + i] + u * cur.dvec[j * r + i];
+            const cplx *xc = cur.vec + j * r, *dxc = cur.dvec + j * r;
+            const cplx *xp = vec_prev + j * r, *dxp = dvec_prev + j * r;
+            for (int64_t i = 0; i < r; i++) x[i] = xc[i] + u * dxc[i];
+            const int hermite = !real && points >= 3 && cur.steer[j];
+            if (hermite) {
+                cplx more[r], along = 0.0;
+                for (int64_t i = 0; i < r; i++) {
+                    const cplx sec = (xc[i] - xp[i]) / span;
+                    more[i] = u * u * ((2.0 * dxc[i] + dxp[i] - 3.0 * sec) / span
+                                       + u * (dxc[i] + dxp[i] - 2.0 * sec) / (span * span));
+                    along += mul(conj(xc[i]), more[i]);
+                }
+                for (int64_t i = 0; i < r; i++) x[i] += more[i] - mul(along, xc[i]);
+            }
             nw.p[j] = guess;
             ++*root_solves;
             conv[j] = solve_root(st, rw, lane, v, tol, iterations, &nw.p[j], x, &nw.d[j],
                                  nw.dvec + j * r, systems);
+            if (!conv[j] && hermite) {  /* near a branch point: from the tangent alone */
+                for (int64_t i = 0; i < r; i++) x[i] = xc[i] + u * dxc[i];
+                nw.p[j] = guess;
+                ++*root_solves;
+                conv[j] = solve_root(st, rw, lane, v, tol, iterations, &nw.p[j], x, &nw.d[j],
+                                     nw.dvec + j * r, systems);
+            }
             /* Near the real axis a p-k root can cross it in a step where Newton cannot
              * follow (docs/theory.md section 8): a root that failed and did not steer
              * starts once more on the other side of the axis, off it by as much as it was
@@ -476,6 +504,7 @@ static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cp
                 stop_p[at * r + j] = nw.p[j], stop_ok[at * r + j] = conv[j] && !nw.coin[j];
         v_prev = v_cur, v_cur = v;
         for (int64_t j = 0; j < r; j++) p_prev[j] = cur.p[j], d_prev[j] = cur.d[j];
+        for (int64_t i = 0; i < r * r; i++) vec_prev[i] = cur.vec[i], dvec_prev[i] = cur.dvec[i];
         for (int64_t j = 0; j < r; j++) g_prev[j] = cur.g[j];
         point_t swap = cur;  /* the trial becomes the last point; twins carry over */
         cur = nw, nw = swap;
