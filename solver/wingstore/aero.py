@@ -98,6 +98,12 @@ def theodorsen(k: np.ndarray | float, kind: str = "exact") -> np.ndarray:
     return np.where(k > 0.0, h1 / (h1 + 1j * h0), 1.0 + 0.0j)
 
 
+@functools.cache
+def _steady_theodorsen(kind: str) -> float:
+    """Re C(0): 1 for the exact function, the fit's value for the rational one."""
+    return float(np.real(theodorsen(0.0, kind)))
+
+
 #: Coefficients of F and -G of the rational fit (Eq. 23), numerator and denominator.
 _RATIONAL = ((0.500502, 0.512607, 0.210400, 0.021573), (1.0, 1.035378, 0.251239, 0.021508),
              (0.000146, 0.122397, 0.327214, 0.001995), (1.0, 2.481481, 0.934530, 0.089318))
@@ -306,7 +312,7 @@ class UnsteadyAero:
 
     def quasi_steady(self) -> np.ndarray:
         """Q_1 (r, r), real, of Re Q(w -> 0, V) = V^2 Q_1: A_2 + Re C(0) A_4 of Eq. T8.2."""
-        return self.terms[2] + float(np.real(theodorsen(0.0, self.kind))) * self.terms[4]
+        return self.terms[2] + _steady_theodorsen(self.kind) * self.terms[4]
 
     def matrix(self, omega: np.ndarray, speed: float) -> np.ndarray:
         """Generalised aerodynamic force matrices Q (len(omega), r, r): forces = Q x."""

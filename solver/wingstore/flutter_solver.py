@@ -175,27 +175,24 @@ class _Model:
         self.start_vec = (vec[:, order] / np.linalg.norm(vec[:, order], axis=0)).T
 
     @cached_property
-    def _q1(self) -> np.ndarray:
-        return self.aero.quasi_steady()
-
-    def quasi_steady_divergence(self) -> float | None:
-        """Lowest speed at which K - Re Q(w -> 0, V) is singular (divergence of the dynamic
-        system): Q(0, V) = V^2 Q1, so K y = V^2 Q1 y, with K = W^2 diagonal the eigenvalues
-        mu = 1 / V^2 of W^-1 Q1 W^-1."""
-        mu = np.linalg.eigvals(self._q1 / np.outer(self.omega0, self.omega0))
+    def quasi_steady(self) -> tuple[float | None, np.ndarray | None]:
+        """The lowest speed at which K - Re Q(w -> 0, V) is singular (divergence of the
+        dynamic system) and its null vector, the static mode (modal): Q(0, V) = V^2 Q1, so
+        K y = V^2 Q1 y; with K = W^2 diagonal, (mu, z) = (1 / V^2, W y) are the eigenpairs
+        of W^-1 Q1 W^-1.  (None, None) if no real mu > 0."""
+        w = self.omega0
+        mu, z = np.linalg.eig(self.aero.quasi_steady() / np.outer(w, w))
         scale = np.abs(mu).max()
-        real = mu.real[(np.abs(mu.imag) <= 1e-9 * scale) & (mu.real > 1e-10 * scale)]
-        return float(1.0 / math.sqrt(real.max())) if real.size else None
-
-    def static_mode(self, speed: float) -> np.ndarray:
-        """The null vector of K - Re Q(0, V) nearest singular at ``speed`` (modal)."""
-        _, _, vh = np.linalg.svd(self.stiff - speed**2 * self._q1)
-        return vh[-1].conj()
+        real = np.flatnonzero((np.abs(mu.imag) <= 1e-9 * scale) & (mu.real > 1e-10 * scale))
+        if not real.size:
+            return None, None
+        top = real[np.argmax(mu.real[real])]
+        return float(1.0 / math.sqrt(mu.real[top])), z[:, top].real / w
 
     def bending_share(self, x: np.ndarray) -> float:
         """Share of bending in the strain energy of modal vector ``x`` (complex)."""
         total = np.vdot(x, self.w2 * x).real
-        return float(np.clip(np.vdot(x, self.bending @ x).real / total, 0.0, 1.0))
+        return min(max(float(np.vdot(x, self.bending @ x).real / total), 0.0), 1.0)
 
 
 def _stack_args(kernel: compiled.Kernel, pieces: np.ndarray, w2: np.ndarray, g_s: np.ndarray,
@@ -500,7 +497,7 @@ def _flutter_result(model: _Model, lanes: _Lanes, index: int, brackets: list[_Br
         real = np.abs(near.imag) <= STATIC_ROOT * model.omega0
         j = int(np.argmin(np.where(real if real.any() else True, np.abs(near), np.inf)
                           / model.omega0))
-        share = model.bending_share(model.static_mode(v_div))
+        share = model.bending_share(model.quasi_steady[1])
         crossings.append(Crossing(v_div, 0.0, 0.0, model.labels[j], "onset", "divergence",
                                   share, character(share)))
     else:
@@ -568,7 +565,7 @@ def flutter_batch(cases: Sequence[Case | dict], max_speed: float | Sequence[floa
         stack = _Stack([models[i] for i in members])
         top = np.array([tops[i] for i in members])
         stops = np.linspace(top / BASE_STEPS, top, BASE_STEPS, axis=1)
-        v_div = [models[i].quasi_steady_divergence() for i in members]
+        v_div = [models[i].quasi_steady[0] for i in members]
         speed = {"dynamic": v_div, "static": [static[i] for i in members]}
         until = np.array([np.inf if kinds[i] is None or speed[kinds[i]][n] is None
                           else speed[kinds[i]][n] for n, i in enumerate(members)])

@@ -419,7 +419,7 @@ ANALYSES: dict[str, Analysis] = {
          "flutter_speed_parameter": Output((), "1", "flutter speed parameter, w_alpha the "
                                            "uncoupled torsion frequency (docs/theory.md "
                                            "section 10)", "λ_F = V_F/(b ω_α)")},
-        _flutter, _flutter_many, point_seconds={"strip": 0.012, "dlm": 0.02},
+        _flutter, _flutter_many, point_seconds={"strip": 0.005, "dlm": 0.02},
         planform_seconds=0.25),
     "vg": Analysis(
         "frequency and damping of the p-k roots against speed (wingstore.vg)",
@@ -435,7 +435,7 @@ ANALYSES: dict[str, Analysis] = {
          "speed_parameter": Output(("speed",), "1", "speed parameter, w_alpha the uncoupled "
                                    "torsion frequency (docs/theory.md section 10)",
                                    "λ = V/(b ω_α)")},
-        _vg, _vg_many, point_seconds={"strip": 0.015, "dlm": 0.02}, planform_seconds=0.25),
+        _vg, _vg_many, point_seconds={"strip": 0.005, "dlm": 0.02}, planform_seconds=0.25),
     "meeting": Analysis(
         "sweep at which flutter meets divergence (wingstore.meeting.meeting)",
         {"divergence": Option("dynamic", "the divergence speed met: 'dynamic' (p = 0) or "
@@ -447,7 +447,7 @@ ANALYSES: dict[str, Analysis] = {
          "meeting_speed": Output((), _MS, "divergence speed at the meeting", "V_F = V_D"),
          "meeting_gap": Output((), "1", "|V_F - V_D| / V_D at the meeting (0: they meet)"),
          **_FLUTTER_OUTPUTS},
-        _meeting, _meeting_many, point_seconds={"strip": 0.25, "dlm": 3.0}),
+        _meeting, _meeting_many, point_seconds={"strip": 0.08, "dlm": 3.0}),
 }
 
 
