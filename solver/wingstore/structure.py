@@ -205,8 +205,9 @@ class _Basis:
                                                 for a, b in itertools.pairwise(edges)]))
         self.quad_w = _frozen(np.concatenate([(b - a) * wt
                                               for a, b in itertools.pairwise(edges)]))
-        raw = self._raw_trials(self.quad_eta)
-        self.orthonormal = {name: self._orthonormalize(raw[name]) for name in self.fields}
+        self._quad_raw = self._raw_trials(self.quad_eta)  # the maps at the quadrature reuse it
+        self.orthonormal = {name: self._orthonormalize(self._quad_raw[name])
+                            for name in self.fields}
         self.counts = {name: n if t is None else t.shape[1]
                        for name, t in self.orthonormal.items()}
         self.size = sum(self.counts.values())
@@ -252,7 +253,7 @@ class _Basis:
         if phi.shape[2] == self.n:
             return None
         flat = phi.reshape(-1, phi.shape[2])  # (3 points, functions)
-        gram = (flat * np.tile(self.quad_w, 3)[:, None]).T @ flat
+        gram = (phi * self.quad_w[:, None]).reshape(flat.shape).T @ flat
         lam, vec = np.linalg.eigh(gram)
         keep = lam > ORTHONORMAL_FLOOR * lam.max()
         return _frozen(vec[:, keep] / np.sqrt(lam[keep]))
@@ -264,8 +265,9 @@ class _Basis:
 
     def _trials(self, eta: np.ndarray) -> dict[str, np.ndarray]:
         """:meth:`trial` of every field at eta."""
+        raw = self._quad_raw if eta is self.quad_eta else self._raw_trials(eta)
         return {name: phi if (t := self.orthonormal[name]) is None else phi @ t
-                for name, phi in self._raw_trials(eta).items()}
+                for name, phi in raw.items()}
 
     def maps(self, eta: np.ndarray, semispan: float) -> dict[str, np.ndarray]:
         """:meth:`Galerkin.at` of a wing of this basis and ``semispan`` (read-only; the
