@@ -167,8 +167,8 @@ static inline __attribute__((always_inline)) int NEWTON(bordered)(
  * become the root and its vector, dp, dx its tangent in V; returns whether it converged
  * and adds the bordered systems solved to *systems. */
 static int NEWTON(solve_root)(const stack_t *st, root_work_t *rw, int64_t lane, double v,
-                              double tol, int64_t iterations, cplx *p_io, cplx *x, cplx *dp_out, cplx *dx,
-                      int64_t *systems) {
+                              double tol, int64_t iterations, cplx *p_io, cplx *x,
+                              cplx *dp_out, cplx *dx, int64_t *systems) {
     const int64_t r = st->r, nj = st->nj, n = r + 1;
     const double *c = st->c;
     const double kappa = st->b[lane] / (v * st->cos[lane]);  /* k = kappa w */

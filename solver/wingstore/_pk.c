@@ -6,11 +6,12 @@
  *
  * numpy did this in about 60 array calls per Newton iteration and 40 per march step,
  * whatever the number of roots, each a pass over memory; here each root's (r + 1)-square
- * system is assembled and solved where it lies in cache.  The solve is Gaussian elimination with partial pivoting by
- * |Re| + |Im|, as LAPACK's zgetrf, so the result is LAPACK's to roundoff.  Complex products
- * are written out in real arithmetic: C's complex multiplication checks every product for
- * infinities and NaNs (C11 Annex G), which doubles the time of the elimination; and the
- * matrices are kept as real and imaginary parts apart, whose row loops vectorise.
+ * system is assembled and solved where it lies in cache.  The solve is Gaussian
+ * elimination with partial pivoting by |Re| + |Im|, as LAPACK's zgetrf, so the result is
+ * LAPACK's to roundoff.  Complex products are written out in real arithmetic: C's complex
+ * multiplication checks every product for infinities and NaNs (C11 Annex G), which
+ * doubles the time of the elimination; and the matrices are kept by columns, real and
+ * imaginary parts apart, so that the step runs in whole vectors ("the Newton step").
  *
  * A Python extension module built with the package (pyproject.toml, ext-modules; loaded by
  * wingstore.compiled); its arrays come in through the buffer protocol, so it needs no numpy
@@ -148,7 +149,8 @@ static int64_t terms_of(int family) { return family == STRIP ? 5 : 8; }
  * every loop of the assembly, the elimination and the back substitution is whole vectors
  * down a column.  The A_j come as columns too (flutter_solver._stack_args: A_j^T padded to
  * LD).  The step itself is _newton.h, compiled twice: for AVX2 with FMA (four doubles a
- * vector) and for any machine (two); the module picks one when it is loaded (NEWTON). */
+ * vector) and for any machine (two); the module picks one when it is loaded ("the
+ * builds", PyInit__pk). */
 enum { WIDTH = 4 };  /* the columns' padding: a multiple of every build's vector (_newton.h) */
 
 static int64_t padded(int64_t n) { return (n + WIDTH - 1) / WIDTH * WIDTH; }
@@ -451,7 +453,7 @@ static int march_lane(const stack_t *st, root_work_t *rw, int64_t lane, const cp
                 const double shift = cabs(guess - pc) + c[STATIC_ROOT] * omega0[j];
                 cplx again = real ? guess + I * shift : creal(guess), dp;
                 cplx xa[r], dxa[r];
-                for (int64_t i = 0; i < r; i++) xa[i] = cur.vec[j * r + i] + u * cur.dvec[j * r + i];
+                for (int64_t i = 0; i < r; i++) xa[i] = xc[i] + u * dxc[i];
                 ++*root_solves;
                 if (solve_root(st, rw, lane, v, tol, iterations, &again, xa, &dp, dxa,
                                systems)) {
