@@ -6,6 +6,7 @@ Theodorsen); trends: docs/references.md section 7, items 2 and 6-9.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import subprocess
@@ -344,6 +345,19 @@ def test_a_vanished_pair_is_followed_on_the_real_axis():
     assert ten.flutter_speed_m_s == pytest.approx(eleven.flutter_speed_m_s, rel=1e-12)
 
 
+@contextlib.contextmanager
+def using(build: str):
+    """The compiled Newton iteration's ``build`` in use inside the block."""
+    from wingstore import compiled
+
+    before = compiled.use()
+    compiled.use(build)
+    try:
+        yield
+    finally:
+        compiled.use(before)
+
+
 @pytest.fixture(params=["avx2", "any"])
 def build(request):
     """Each build of the compiled Newton iteration this machine runs, in turn."""
@@ -351,10 +365,8 @@ def build(request):
 
     if request.param not in compiled.BUILDS:
         pytest.skip(f"this machine does not run the {request.param} build")
-    before = compiled.use()
-    compiled.use(request.param)
-    yield request.param
-    compiled.use(before)
+    with using(request.param):
+        yield request.param
 
 
 @pytest.mark.parametrize("r", [6, 7, 10])
@@ -438,12 +450,11 @@ def test_the_builds_of_the_compiled_iteration_give_one_answer():
 
     if "avx2" not in compiled.BUILDS:
         pytest.skip("this machine runs one build")
-    before = compiled.use()
     case = wingstore.load_case(str(Path(__file__).parents[1] / "examples" / "goland_stores.yaml"))
-    try:
-        got = {b: (compiled.use(b), wingstore.flutter(case))[1] for b in ("avx2", "any")}
-    finally:
-        compiled.use(before)
+    got = {}
+    for build in ("avx2", "any"):
+        with using(build):
+            got[build] = wingstore.flutter(case)
     fast, plain = got["avx2"], got["any"]
     assert fast.converged and plain.converged and len(fast.crossings) >= 2
     assert [(c.mode, c.direction, c.kind) for c in fast.crossings] == [

@@ -255,13 +255,11 @@ class UnsteadyAero:
 
     def __init__(self, gal: Galerkin, basis: np.ndarray):
         case = gal.case
-        self.semichord = case.wing.chord / 2.0
         lam = math.radians(case.wing.sweep)
-        self.cos = math.cos(lam)
         self.kind = case.aero.theodorsen
         # the elastic axis aft of mid-chord, in b: 2 x_ea / c - 1
-        self._strip = _Strip(case.flow.density, self.semichord,
-                             2.0 * case.wing.elastic_axis - 1.0, self.cos, math.sin(lam),
+        self._strip = _Strip(case.flow.density, case.wing.chord / 2.0,
+                             2.0 * case.wing.elastic_axis - 1.0, math.cos(lam), math.sin(lam),
                              case.aero.strip_theory)
         fields, w = gal.quadrature
         # (2, 6, r, r): span integrals of basis^T [h; theta]^T (field q) basis, in modal
@@ -276,7 +274,7 @@ class UnsteadyAero:
 
         ``omega`` > 0 (rad/s), ``speed`` >= 0 (m/s); k = omega b / V_n.
         """
-        b, v_n = self.semichord, speed * self.cos
+        b, v_n = self._strip.semichord, speed * self._strip.cos
         s = 1j * np.atleast_1d(np.asarray(omega, dtype=float))
         # at V = 0 only the apparent mass remains (the circulatory terms carry a factor V_n)
         c = theodorsen(s.imag * b / v_n, self.kind) if v_n > 0 else np.zeros_like(s)

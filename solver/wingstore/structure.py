@@ -13,8 +13,10 @@ import functools
 import itertools
 import math
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -273,13 +275,9 @@ class _Basis:
         """:meth:`Galerkin.at` of a wing of this basis and ``semispan`` (read-only; the
         last MAPS_KEPT are kept)."""
         eta = np.atleast_1d(np.asarray(eta, dtype=float))
-        key = (semispan, eta.tobytes())
         with self._lock:
-            if key not in self._maps:
-                if len(self._maps) >= MAPS_KEPT:
-                    del self._maps[next(iter(self._maps))]
-                self._maps[key] = self._compute_maps(eta, semispan)
-            return self._maps[key]
+            return _kept(self._maps, (semispan, eta.tobytes()),
+                         lambda: self._compute_maps(eta, semispan))
 
     def product(self, semispan: float, a: str, b: str) -> np.ndarray:
         """The span integral of a^T b of quantities a and b (dx2, m) of a wing of this basis
@@ -290,14 +288,8 @@ class _Basis:
             return kept[a, b]
         fields = self.maps(self.quad_eta, semispan)
         with self._lock:
-            if semispan not in self._products:
-                if len(self._products) >= MAPS_KEPT:
-                    del self._products[next(iter(self._products))]
-                self._products[semispan] = {}
-            kept = self._products[semispan]
-            if (a, b) not in kept:
-                kept[a, b] = _frozen((fields[a].T * (self.quad_w * semispan)) @ fields[b])
-            return kept[a, b]
+            return _kept(_kept(self._products, semispan, dict), (a, b), lambda: _frozen(
+                (fields[a].T * (self.quad_w * semispan)) @ fields[b]), limit=None)
 
     def _compute_maps(self, eta: np.ndarray, lsp: float) -> dict[str, np.ndarray]:
         zero = np.zeros((eta.size, self.size))
@@ -318,6 +310,17 @@ class _Basis:
             else:
                 out[name][:, sl], out["d" + name][:, sl] = value, slope
         return {q: _frozen(a) for q, a in out.items()}
+
+
+def _kept(cache: dict, key: Any, make: Callable[[], Any], limit: int | None = MAPS_KEPT
+          ) -> Any:
+    """``cache[key]``, made by ``make()`` the first time, the oldest entry dropped when
+    ``limit`` are kept (the caller holds the basis's lock)."""
+    if key not in cache:
+        if limit is not None and len(cache) >= limit:
+            del cache[next(iter(cache))]
+        cache[key] = make()
+    return cache[key]
 
 
 def _frozen(a: np.ndarray) -> np.ndarray:
